@@ -1,0 +1,11 @@
+if(NOT ARMD_BENCH)
+    return()
+endif()
+find_package(benchmark REQUIRED)
+
+set(ARMD_BENCHES arm device motion store sorting api)
+foreach(bench IN LISTS ARMD_BENCHES)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
+        add_subdirectory(${bench})
+    endif()
+endforeach()

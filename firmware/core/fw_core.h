@@ -1,0 +1,52 @@
+/* The firmware's portable core: line parser, command execution, ramps, limits and the host
+ * watchdog. No AVR headers here: the same code runs on the board (firmware/avr), in host unit
+ * tests and inside the simulator (sim/), so the protocol in docs/protocol.md has one
+ * implementation. The board layer owns time and hardware; it calls in, the core calls out. */
+#ifndef FW_CORE_H
+#define FW_CORE_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FW_CHANNELS 6
+#define FW_FRAME_MS 20u
+
+typedef enum {
+    FW_RESET_POWER = 0,
+    FW_RESET_EXTERNAL,
+    FW_RESET_BROWNOUT,
+    FW_RESET_WATCHDOG,
+    FW_RESET_UNKNOWN
+} fw_reset_cause;
+
+/* What the core needs from the board. Every call is short and never blocks. */
+typedef struct {
+    void *ctx;
+    /* Queue bytes for the UART. */
+    void (*write)(void *ctx, const char *data, uint16_t len);
+    /* Set a channel's pulse width in half-microseconds from the next frame on; 0 = no pulse. */
+    void (*set_pulse)(void *ctx, uint8_t ch, uint16_t half_us);
+    uint8_t (*eeprom_read)(void *ctx, uint16_t addr);
+    void (*eeprom_write)(void *ctx, uint16_t addr, uint8_t value);
+} fw_hal;
+
+typedef struct fw_core fw_core;
+
+/* Storage is the caller's (static on the board); fw_core_size() tells hosts how much. */
+uint16_t fw_core_size(void);
+void fw_init(fw_core *core, const fw_hal *hal, fw_reset_cause cause, uint32_t now_ms);
+/* One received byte, in arrival order. Real-time bytes act at once. */
+void fw_rx(fw_core *core, uint8_t byte, uint32_t now_ms);
+/* Once per 20 ms servo frame: advance ramps, check the host watchdog, emit due reports. */
+void fw_frame(fw_core *core, uint32_t now_ms);
+/* A new 10-bit sample of the IR sensor taken at now_ms. */
+void fw_ir_sample(fw_core *core, uint16_t raw, uint32_t now_ms);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
