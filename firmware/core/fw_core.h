@@ -13,6 +13,7 @@ extern "C" {
 
 #define FW_CHANNELS 6
 #define FW_FRAME_MS 20u
+#define FW_EEPROM_BYTES 64u
 
 typedef enum {
     FW_RESET_POWER = 0,
@@ -22,20 +23,23 @@ typedef enum {
     FW_RESET_UNKNOWN
 } fw_reset_cause;
 
-/* What the core needs from the board. Every call is short and never blocks. */
+/* What the core needs from the board. Every call is short. */
 typedef struct {
     void *ctx;
-    /* Queue bytes for the UART. */
+    /* Queue bytes for the UART; the board may wait for room while its TX buffer drains. */
     void (*write)(void *ctx, const char *data, uint16_t len);
     /* Set a channel's pulse width in half-microseconds from the next frame on; 0 = no pulse. */
     void (*set_pulse)(void *ctx, uint8_t ch, uint16_t half_us);
+    /* The core's settings record uses EEPROM bytes 0..FW_EEPROM_BYTES-1. */
     uint8_t (*eeprom_read)(void *ctx, uint16_t addr);
     void (*eeprom_write)(void *ctx, uint16_t addr, uint8_t value);
 } fw_hal;
 
 typedef struct fw_core fw_core;
 
-/* Storage is the caller's (static on the board); fw_core_size() tells hosts how much. */
+/* Storage is the caller's: hosts allocate fw_core_size() bytes (aligned as malloc does), the
+ * board a static instance from fw_state.h. The core has no globals: run as many as you like.
+ * The hal struct is copied, so it need not outlive fw_init. */
 uint16_t fw_core_size(void);
 void fw_init(fw_core *core, const fw_hal *hal, fw_reset_cause cause, uint32_t now_ms);
 /* One received byte, in arrival order. Real-time bytes act at once. */

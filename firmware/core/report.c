@@ -1,0 +1,96 @@
+#include "report.h"
+
+#include "motion.h"
+#include "out.h"
+
+/* In fw_reset_cause order. */
+static const FW_ROM char reset_names[] = "power\0external\0brownout\0watchdog\0unknown";
+
+/* Indexed by error code - 1; docs/protocol.md has the table. */
+static const FW_ROM char error_texts[] = "bad checksum\0line too long\0unknown command\0"
+                                         "bad number\0bad channel\0outside limits\0"
+                                         "over budget\0locked\0bad setting\0eeprom failed";
+
+void report_banner(fw_core *c)
+{
+    out_begin(c);
+    out_str(c, FW_STR("ARMFW " FW_VERSION " proto "));
+    out_u32(c, FW_PROTOCOL);
+    out_str(c, FW_STR(" ch "));
+    out_u32(c, FW_CHANNELS);
+    out_str(c, FW_STR(" caps crc,seq,ir,wdt,eeprom reset "));
+    out_nth(c, reset_names, (uint8_t)c->cause);
+    out_end(c);
+}
+
+static const FW_ROM char *state_name(const fw_core *c)
+{
+    if (c->lock == FW_ESTOP)
+        return FW_STR("<Estop");
+    if (c->lock == FW_ALARM)
+        return FW_STR("<Alarm");
+    return motion_any_moving(c) ? FW_STR("<Run") : FW_STR("<Idle");
+}
+
+void report_status(fw_core *c, uint32_t now_ms)
+{
+    out_begin(c);
+    out_str(c, state_name(c));
+    for (uint8_t i = 0; i < FW_CHANNELS; i++) {
+        out_str(c, i ? FW_STR(",") : FW_STR("|P:"));
+        out_u32(c, c->ch[i].pulse / 2u);
+    }
+    out_str(c, FW_STR("|M:"));
+    for (uint8_t i = 0; i < FW_CHANNELS; i++)
+        out_char(c, motion_moving(c, i) ? '1' : '0');
+    out_str(c, FW_STR("|IR:"));
+    out_u32(c, c->ir_raw);
+    out_char(c, ',');
+    out_u32(c, c->ir_ms);
+    out_str(c, FW_STR("|T:"));
+    out_u32(c, now_ms);
+    out_char(c, '>');
+    out_end(c);
+}
+
+void report_ir(fw_core *c)
+{
+    out_begin(c);
+    out_str(c, FW_STR("IR:"));
+    out_u32(c, c->ir_raw);
+    out_char(c, ',');
+    out_u32(c, c->ir_ms);
+    out_end(c);
+}
+
+void report_alarm(fw_core *c, fw_lock lock)
+{
+    out_line(c, lock == FW_ESTOP ? FW_STR("ALARM:1 emergency stop") : FW_STR("ALARM:2 host watchdog"));
+}
+
+static void seq_suffix(fw_core *c, uint32_t seq)
+{
+    if (seq == FW_NO_SEQ)
+        return;
+    out_str(c, FW_STR(" N"));
+    out_u32(c, seq);
+}
+
+void report_ok(fw_core *c, uint32_t seq)
+{
+    out_begin(c);
+    out_str(c, FW_STR("ok"));
+    seq_suffix(c, seq);
+    out_end(c);
+}
+
+void report_error(fw_core *c, uint8_t code, uint32_t seq)
+{
+    out_begin(c);
+    out_str(c, FW_STR("error:"));
+    out_u32(c, code);
+    seq_suffix(c, seq);
+    out_char(c, ' ');
+    out_nth(c, error_texts, (uint8_t)(code - 1u));
+    out_end(c);
+}

@@ -1,0 +1,22 @@
+# Host unit tests of the portable core, and the simavr harness that runs the real armfw.elf.
+add_executable(armd_fw_core_tests core_line_test.cpp core_move_test.cpp core_settings_test.cpp)
+target_link_libraries(armd_fw_core_tests PRIVATE armd_fw_core GTest::gtest_main)
+armd_warnings(armd_fw_core_tests)
+gtest_discover_tests(armd_fw_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS firmware)
+
+if(NOT ARMD_FIRMWARE)
+    return()
+endif()
+find_path(SIMAVR_INCLUDE_DIR simavr/sim_avr.h REQUIRED)
+find_library(SIMAVR_LIBRARY simavr REQUIRED)
+add_library(armd_simavr_board STATIC simavr_board.cpp)
+target_include_directories(armd_simavr_board SYSTEM PUBLIC ${SIMAVR_INCLUDE_DIR})
+target_link_libraries(armd_simavr_board PUBLIC armd_fw_core ${SIMAVR_LIBRARY})
+armd_warnings(armd_simavr_board)
+
+add_executable(armd_fw_simavr_tests simavr_test.cpp)
+target_link_libraries(armd_fw_simavr_tests PRIVATE armd_simavr_board GTest::gtest_main)
+target_compile_definitions(armd_fw_simavr_tests PRIVATE ARMFW_ELF="${ARMFW_ELF}")
+add_dependencies(armd_fw_simavr_tests armfw)
+armd_warnings(armd_fw_simavr_tests)
+gtest_discover_tests(armd_fw_simavr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS firmware)
