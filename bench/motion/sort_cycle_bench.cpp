@@ -1,0 +1,126 @@
+// The planned time of one sort cycle of the shipped arm (measure pose -> above the object ->
+// descend -> grasp -> retreat -> above the bucket -> drop -> measure pose), power-aware against
+// the paper's one-servo-at-a-time strategy and the speed-only lower bound, at the same speed caps.
+// Goals (issue 5): at most 0.5x one-at-a-time and 1.25x the bound.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "arm/config_loader.hpp"
+#include "arm/inverse_kinematics.hpp"
+#include "motion/joint_move.hpp"
+#include "motion/pick_place.hpp"
+
+namespace {
+
+using armd::motion::ArmState;
+using armd::motion::MotionModel;
+using armd::motion::MotionPlan;
+using armd::motion::Strategy;
+
+constexpr double kDown = -std::numbers::pi / 2.0;
+
+// The poses until config/al5d.json carries taught ones: the measure pose puts the IR sensor
+// (35 mm outward of the grip point, 45 mm behind it) 138 mm above the sorting area at 200 mm,
+// the paper's empty-area baseline; a 50 mm object stands there; the bucket is to the left.
+const Eigen::Vector3d kMeasureGrip(0.165, 0.0, 0.093);
+const armd::motion::PickTarget kObject{Eigen::Vector3d(0.20, 0.0, 0.05), 0.025, 0.04, 0.020, 0.0};
+const Eigen::Vector3d kBucket(0.0, 0.20, 0.12);
+
+template <typename T>
+T must(armd::Result<T> r, const char* what) {
+    if (!r.ok()) {
+        std::fprintf(stderr, "%s: %s: %s\n", what, r.error().code.c_str(), r.error().message.c_str());
+        std::exit(1);
+    }
+    return std::move(r.value());
+}
+
+ArmState at(const MotionModel& m, const Eigen::Vector3d& p, const ArmState& near, double width) {
+    const auto q = armd::arm::solve_ik(m.arm, armd::arm::Pose{p, kDown, 0.0}, near.q);
+    return ArmState{must(q, "pose"), width};
+}
+
+// Peak of the planned draw: the draw only rises where a step starts.
+int peak_ma(const MotionModel& m, const MotionPlan& plan) {
+    int peak = 0;
+    for (const auto& at_step : plan.steps) {
+        int draw = 0;
+        for (const auto& s : plan.steps) {
+            if (s.start_s > at_step.start_s + 1e-9 || s.finish_s <= at_step.start_s + 1e-9) continue;
+            for (const auto& t : s.targets) draw += m.channels[static_cast<std::size_t>(t.channel)].current_ma;
+        }
+        peak = std::max(peak, draw);
+    }
+    return peak;
+}
+
+struct Leg {
+    const char* name;
+    ArmState to;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string file = argc > 1 ? argv[1] : ARMD_CONFIG_FILE;
+    const auto arm = must(armd::arm::load_arm_config(file), "config");
+    const MotionModel model = must(armd::motion::make_motion_model(arm, {}), "motion model");
+    const double open = arm.gripper.calibration.open_width_m;
+
+    ArmState start;
+    start.q << 0.0, std::numbers::pi / 2.0, -std::numbers::pi / 2.0, 0.0, 0.0;   // all at 1500 us
+    start.gripper_width_m = open;
+    const ArmState measure = at(model, kMeasureGrip, start, open);
+    Eigen::Vector3d above_p = kObject.object_top_m;
+    above_p.z() += kObject.clearance_m;
+    Eigen::Vector3d grasp_p = kObject.object_top_m;
+    grasp_p.z() = kObject.grasp_height_m;
+    const ArmState above = at(model, above_p, measure, open);
+    const ArmState grasp = at(model, grasp_p, above, open);
+    const ArmState bucket = at(model, kBucket, above, kObject.grip_width_m);
+    const std::vector<Leg> legs{{"above object", above},
+                                {"descend", grasp},
+                                {"grasp", {grasp.q, kObject.grip_width_m}},
+                                {"retreat", {above.q, kObject.grip_width_m}},
+                                {"above bucket", bucket},
+                                {"drop", {bucket.q, open}},
+                                {"measure pose", measure}};
+
+    // The power-aware cycle, as the sorting procedures will compose it.
+    MotionPlan cycle = must(armd::motion::plan_pick(model, measure, kObject), "pick");
+    armd::motion::append(cycle, must(armd::motion::plan_place(model, cycle.end,
+                                                              {kBucket, 0.0, open, 0.0}),
+                                     "place"));
+    armd::motion::append(cycle, must(armd::motion::plan_joint_move(model, cycle.end, measure),
+                                     "back"));
+
+    std::printf("sort cycle of %s (speed margin %.0f %%, budget %d mA)\n\n", arm.name.c_str(),
+                model.settings.speed_margin * 100.0, model.budget_ma);
+    std::printf("%-14s %14s %14s\n", "leg", "one-at-a-time", "speed bound");
+    double serial_s = 0.0, bound_s = 0.0;
+    ArmState from = measure;
+    for (const Leg& leg : legs) {
+        const double s = must(armd::motion::plan_joint_move(model, from, leg.to, Strategy::one_at_a_time), leg.name).duration_s();
+        const double b = must(armd::motion::plan_joint_move(model, from, leg.to, Strategy::unbounded), leg.name).duration_s();
+        std::printf("%-14s %12.3f s %12.3f s\n", leg.name, s, b);
+        serial_s += s;
+        bound_s += b;
+        from = leg.to;
+    }
+    const double aware_s = cycle.duration_s();
+    const double first_s = must(armd::motion::plan_joint_move(model, start, measure), "start").duration_s();
+    std::printf("\nstart -> measure pose (once, power-aware): %.3f s\n\n", first_s);
+    std::printf("cycle time   power-aware   %.3f s  (%zu steps, planned peak %d mA)\n", aware_s,
+                cycle.steps.size(), peak_ma(model, cycle));
+    std::printf("             one-at-a-time %.3f s\n", serial_s);
+    std::printf("             speed bound   %.3f s\n", bound_s);
+    std::printf("ratio        power-aware / one-at-a-time = %.3f  (goal <= 0.5)\n", aware_s / serial_s);
+    std::printf("             power-aware / speed bound   = %.3f  (goal <= 1.25)\n", aware_s / bound_s);
+    // No plan beats the bound, so this caps what any strategy can reach against one-at-a-time.
+    std::printf("             speed bound / one-at-a-time = %.3f\n", bound_s / serial_s);
+    return 0;
+}
