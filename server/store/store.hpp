@@ -1,0 +1,50 @@
+#pragma once
+// The history store: jobs and sorted objects in one SQLite file. One Store is one connection
+// and the one writer; it is not thread-safe, so keep it on one thread (the io_context).
+// Another Store on the same file may read concurrently (WAL).
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "common/result.hpp"
+#include "store/csv_export.hpp"
+#include "store/database.hpp"
+#include "store/filter.hpp"
+#include "store/jobs.hpp"
+#include "store/objects.hpp"
+#include "store/records.hpp"
+#include "store/statistics.hpp"
+
+namespace armd::store {
+
+class Store {
+public:
+    // Opens (creating if needed) and migrates the file. Refuses a database from a newer armd
+    // ("schema_too_new").
+    static Result<Store> open(const std::string& path);
+
+    Result<Job> create_job(int mode, const std::string& parameters_json, Timestamp started_at);
+    Status finish_job(std::int64_t job_id, JobStatus status, std::string_view message,
+                      Timestamp ended_at);
+    Result<Job> get_job(std::int64_t job_id);
+    Result<JobPage> list_jobs(std::int64_t limit, std::int64_t offset);
+    // Call once at start, before any job begins.
+    Result<std::int64_t> mark_running_jobs_interrupted();
+
+    Result<std::int64_t> record_object(const SortedObject& object);
+    Status record_objects(std::span<const SortedObject> objects);
+    Result<ObjectPage> query_objects(const ObjectQuery& query);
+    Result<Statistics> statistics(const ObjectFilter& filter, double bin_width_m);
+    Status export_csv(const ObjectFilter& filter, const Ordering& ordering, const CsvSink& sink,
+                      std::size_t chunk_bytes = default_csv_chunk_bytes);
+
+    // For maintenance and checks (integrity_check, EXPLAIN QUERY PLAN).
+    Database& database() { return db_; }
+
+private:
+    explicit Store(Database db) : db_(std::move(db)) {}
+    Database db_;
+};
+
+}  // namespace armd::store

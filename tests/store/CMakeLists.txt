@@ -1,0 +1,11 @@
+add_executable(armd_store_tests
+    csv_test.cpp
+    jobs_test.cpp
+    migrations_test.cpp
+    objects_test.cpp
+    query_test.cpp
+    statistics_test.cpp
+    store_fixture.cpp)
+target_link_libraries(armd_store_tests PRIVATE armd_store GTest::gtest_main)
+armd_warnings(armd_store_tests)
+gtest_discover_tests(armd_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS store)
