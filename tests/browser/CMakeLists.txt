@@ -1,0 +1,21 @@
+# The operator page in Chromium against a real `armd serve --sim` (see docs/web.md). Registered
+# only when the armd program is part of the build; then node and the page's npm packages are
+# required, never skipped.
+if(TARGET armd)
+    find_program(ARMD_NODE node REQUIRED)
+    find_program(ARMD_NPM npm REQUIRED)
+    set(ARMD_WEB_DIR ${CMAKE_SOURCE_DIR}/web)
+    set(ARMD_BROWSER_ARTIFACTS ${CMAKE_BINARY_DIR}/artifacts/browser)
+
+    # The page must be built from the current sources before the browser opens it.
+    add_test(NAME browser.build-web COMMAND ${ARMD_NPM} run build WORKING_DIRECTORY ${ARMD_WEB_DIR})
+    set_tests_properties(browser.build-web PROPERTIES LABELS browser FIXTURES_SETUP armd_web TIMEOUT 180)
+
+    add_test(NAME browser.page
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs)
+    set_tests_properties(browser.page PROPERTIES
+        LABELS browser
+        FIXTURES_REQUIRED armd_web
+        TIMEOUT 480
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+endif()

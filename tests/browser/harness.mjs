@@ -1,0 +1,154 @@
+// Starts a real `armd serve --sim` on a free port with its own database, and Debian's Chromium
+// through playwright-core, for the page's browser tests. Nothing here is mocked.
+import { spawn } from 'node:child_process';
+import { createServer } from 'node:net';
+import { mkdtemp, mkdir, readFile, rm } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { join, resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const repoRoot = resolve(here, '..', '..');
+// playwright-core is a dev dependency of the page, installed by `npm ci` in web/.
+const requireFromWeb = createRequire(join(repoRoot, 'web', 'package.json'));
+const { chromium } = requireFromWeb('playwright-core');
+
+const STARTUP_DEADLINE_MS = 30000;
+
+function required(name, fallback) {
+  const value = process.env[name] ?? fallback;
+  if (!value) throw new Error(`${name} is not set: run the browser tests through ctest (label browser), which passes it`);
+  return value;
+}
+
+export const config = {
+  armd: () => required('ARMD_BIN'),
+  webRoot: () => required('ARMD_WEB_ROOT', join(repoRoot, 'web', 'dist')),
+  artifacts: () => required('ARMD_ARTIFACTS', join(repoRoot, 'build', 'default', 'artifacts', 'browser')),
+  timeFactor: () => Number(process.env.ARMD_TIME_FACTOR ?? 10),
+};
+
+function freePort() {
+  return new Promise((resolvePort, reject) => {
+    const probe = createServer();
+    probe.once('error', reject);
+    probe.listen(0, '127.0.0.1', () => {
+      const { port } = probe.address();
+      probe.close(() => resolvePort(port));
+    });
+  });
+}
+
+// Polls `check` until it returns anything but null, undefined or false (0 is an answer).
+export async function until(what, check, deadlineMs = 15000, everyMs = 100) {
+  const deadline = Date.now() + deadlineMs;
+  let last;
+  while (Date.now() < deadline) {
+    try {
+      last = await check();
+      if (last !== null && last !== undefined && last !== false) return last;
+    } catch (error) {
+      last = error;
+    }
+    await new Promise((r) => setTimeout(r, everyMs));
+  }
+  throw new Error(`timed out after ${deadlineMs} ms waiting for ${what}${last instanceof Error ? `: ${last.message}` : ''}`);
+}
+
+const TOKEN_IN_OUTPUT = /\b(?:api[ _-]?)?token\b\W{0,3}([A-Za-z0-9_\-.~+/=]{16,})/i;
+
+// The one place that knows how armd hands out its API token: ARMD_TOKEN if the caller knows it,
+// else the token armd prints at first start, else the 0600 file it stores (looked for beside the
+// database and in the isolated HOME / XDG dirs the harness gives it).
+async function readApiToken(server) {
+  if (process.env.ARMD_TOKEN) return process.env.ARMD_TOKEN;
+  const printed = server.output().match(TOKEN_IN_OUTPUT) ?? server.output().match(/\b([0-9a-f]{64})\b/i);
+  if (printed) return printed[1];
+  const candidates = [
+    `${server.db}.token`, join(server.dir, 'token'), join(server.dir, 'api-token'), join(server.dir, 'api_token'),
+    join(server.dir, 'config', 'armd', 'token'), join(server.dir, 'state', 'armd', 'token'),
+    join(server.dir, 'home', '.config', 'armd', 'token'), join(server.dir, 'home', '.armd', 'token'),
+  ];
+  for (const file of candidates) {
+    if (existsSync(file)) {
+      const text = (await readFile(file, 'utf8')).trim();
+      if (text) return text;
+    }
+  }
+  return null;
+}
+
+export async function startArmd() {
+  const dir = await mkdtemp(join(tmpdir(), 'armd-browser-'));
+  await mkdir(join(dir, 'home'), { recursive: true });
+  const port = await freePort();
+  const db = join(dir, 'armd.db');
+  const args = ['serve', '--sim', '--listen', `127.0.0.1:${port}`, '--db', db, '--web-root', config.webRoot(), '--time-factor', String(config.timeFactor())];
+  const child = spawn(config.armd(), args, {
+    cwd: dir,
+    env: { ...process.env, HOME: join(dir, 'home'), XDG_CONFIG_HOME: join(dir, 'config'), XDG_STATE_HOME: join(dir, 'state') },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let output = '';
+  child.stdout.on('data', (chunk) => { output += chunk; });
+  child.stderr.on('data', (chunk) => { output += chunk; });
+  const server = { child, dir, db, port, url: `http://127.0.0.1:${port}`, output: () => output, token: null };
+  const exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
+  server.exited = exited;
+  await until('armd to answer /api/openapi.json', async () => {
+    if (child.exitCode !== null) throw new Error(`armd exited with ${child.exitCode}:\n${output}`);
+    const response = await fetch(`${server.url}/api/openapi.json`);
+    return response.ok;
+  }, STARTUP_DEADLINE_MS, 200);
+  server.token = await until('the API token', () => readApiToken(server), 5000);
+  return server;
+}
+
+export async function stopArmd(server) {
+  if (!server) return;
+  if (server.child.exitCode === null) {
+    server.child.kill('SIGTERM');
+    await server.exited;
+  }
+  await rm(server.dir, { recursive: true, force: true });
+}
+
+// A REST call as a script would make it: token, optional lease, the server's own Origin.
+export async function api(server, method, path, { body, lease } = {}) {
+  const headers = { 'X-Api-Key': server.token, Origin: server.url, Accept: 'application/json' };
+  if (lease) headers['X-Lease-Id'] = lease;
+  if (body !== undefined) headers['Content-Type'] = 'application/json';
+  const response = await fetch(`${server.url}${path}`, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
+  const text = await response.text();
+  let json = null;
+  try { json = JSON.parse(text); } catch { json = null; }
+  return { status: response.status, json, text };
+}
+
+export function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.ARMD_CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+}
+
+// A fresh browser context (its own storage, like a second operator's browser) with the page
+// open, the token already entered, and every console error and page error recorded.
+export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token } = {}) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
+  await context.addInitScript((value) => { if (value) sessionStorage.setItem('armd.token', value); }, token);
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (message) => { if (message.type() === 'error') problems.push(message.text()); });
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  await page.goto(server.url);
+  return { context, page, problems };
+}
+
+export async function screenshot(page, name) {
+  await mkdir(config.artifacts(), { recursive: true });
+  await page.screenshot({ path: join(config.artifacts(), `${name}.png`), fullPage: true });
+}

@@ -1,0 +1,223 @@
+// The 3D arm (three.js): the D-H chain from /api/arm/model drawn as links and joints on the
+// table with its sorting area, bins and areas, following the live joint angles, with a marker
+// where a Cartesian target is. It renders only when something changes, to spare the CPU.
+import {
+  WebGLRenderer, Scene, PerspectiveCamera, Object3D, Mesh, Group, Color, Vector3,
+  AmbientLight, DirectionalLight, MeshStandardMaterial, MeshBasicMaterial, LineBasicMaterial,
+  CylinderGeometry, SphereGeometry, BoxGeometry, PlaneGeometry, CircleGeometry, EdgesGeometry,
+  LineSegments, BufferGeometry, Line, GridHelper,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { $, el, fmt } from './dom.js';
+import * as store from './store.js';
+import { JOINTS, readArmModel } from './contract.js';
+import { chainFromModel } from './arm-kinematics.js';
+import * as api from './api-client.js';
+import { showError } from './notices.js';
+
+const DEG = Math.PI / 180;
+const LINK_RADIUS_MM = 9;
+const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040 };
+
+let renderer; let scene; let camera; let controls;
+let armRoot = null;
+let jointFrames = [];
+let chain = null;
+let fingers = [];
+let tableGroup = null;
+let targetMarker = null;
+let renderQueued = false;
+
+function requestRender() {
+  if (renderQueued || !renderer) return;
+  renderQueued = true;
+  requestAnimationFrame(() => {
+    renderQueued = false;
+    renderer.render(scene, camera);
+  });
+}
+
+// A cylinder from `from` to `to` in the parent's frame (cylinders are built along +y).
+function segment(from, to, radius, material) {
+  const direction = new Vector3().subVectors(to, from);
+  const length = direction.length();
+  const mesh = new Mesh(new CylinderGeometry(radius, radius, Math.max(length, 0.01), 16), material);
+  mesh.position.copy(from).addScaledVector(direction, 0.5);
+  if (length > 0) mesh.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), direction.normalize());
+  return mesh;
+}
+
+function buildArm() {
+  if (armRoot) scene.remove(armRoot);
+  armRoot = new Group();
+  const linkMaterial = new MeshStandardMaterial({ color: COLOURS.link, metalness: 0.2, roughness: 0.6 });
+  const jointMaterial = new MeshStandardMaterial({ color: COLOURS.joint, roughness: 0.5 });
+  armRoot.add(segment(new Vector3(0, 0, 0), new Vector3(0, 0, 8), 45, new MeshStandardMaterial({ color: 0x444c56 })));
+  jointFrames = [];
+  let parent = armRoot;
+  for (const row of chain.rows) {
+    const jointFrame = new Object3D();
+    jointFrame.add(new Mesh(new SphereGeometry(LINK_RADIUS_MM * 1.5, 16, 12), jointMaterial));
+    const corner = new Vector3(0, 0, row.d_mm);
+    const end = new Vector3(row.a_mm, 0, row.d_mm);
+    if (row.d_mm) jointFrame.add(segment(new Vector3(), corner, LINK_RADIUS_MM, linkMaterial));
+    if (row.a_mm) jointFrame.add(segment(corner, end, LINK_RADIUS_MM, linkMaterial));
+    const next = new Object3D();
+    next.position.copy(end);
+    next.rotation.x = row.alpha_deg * DEG;
+    jointFrame.add(next);
+    parent.add(jointFrame);
+    jointFrames.push({ frame: jointFrame, offset: row.theta_offset_deg * DEG });
+    parent = next;
+  }
+  parent.add(buildGripper(linkMaterial));
+  scene.add(armRoot);
+}
+
+function buildGripper(material) {
+  const gripper = new Group();
+  if (chain.tool_mm) gripper.add(segment(new Vector3(), new Vector3(0, 0, chain.tool_mm), LINK_RADIUS_MM * 0.8, material));
+  const fingerMaterial = new MeshStandardMaterial({ color: 0xd0d0d0 });
+  fingers = [-1, 1].map((side) => {
+    const finger = new Mesh(new BoxGeometry(4, 14, 30), fingerMaterial);
+    finger.userData.side = side;
+    finger.position.set(side * 15, 0, chain.tool_mm - 15);
+    gripper.add(finger);
+    return finger;
+  });
+  return gripper;
+}
+
+function showJoints() {
+  const byName = new Map((store.get('joints') ?? []).map((joint) => [joint.name, joint.angle_deg]));
+  jointFrames.forEach(({ frame, offset }, i) => {
+    frame.rotation.z = offset + (byName.get(JOINTS[i]) ?? 0) * DEG;
+  });
+  const opening = store.get('gripper')?.opening_mm;
+  if (opening !== null && opening !== undefined) {
+    for (const finger of fingers) finger.position.x = finger.userData.side * (opening / 2 + 2);
+  }
+  const pose = store.get('pose');
+  $('#arm-pose').textContent = pose ? `grip point x ${fmt(pose.x_mm, 0)} · y ${fmt(pose.y_mm, 0)} · z ${fmt(pose.z_mm, 0)} mm · pitch ${fmt(pose.pitch_deg, 0)}°` : '';
+  requestRender();
+}
+
+function flatShape(rect, colour, lift) {
+  const geometry = rect.round ? new CircleGeometry(rect.width_mm / 2, 32) : new PlaneGeometry(rect.width_mm, rect.depth_mm);
+  const mesh = new Mesh(geometry, new MeshBasicMaterial({ color: colour, transparent: true, opacity: 0.55 }));
+  mesh.position.set(rect.x_mm, rect.y_mm, rect.z_mm + lift);
+  return mesh;
+}
+
+function binShape(rect) {
+  const height = rect.height_mm || 40;
+  const box = new BoxGeometry(rect.width_mm, rect.depth_mm, height);
+  const group = new Group();
+  group.add(new LineSegments(new EdgesGeometry(box), new LineBasicMaterial({ color: COLOURS.bin })));
+  group.add(new Mesh(box, new MeshBasicMaterial({ color: COLOURS.bin, transparent: true, opacity: 0.18 })));
+  group.position.set(rect.x_mm, rect.y_mm, rect.z_mm + height / 2);
+  return group;
+}
+
+function buildTable(model) {
+  if (tableGroup) scene.remove(tableGroup);
+  tableGroup = new Group();
+  const table = new Mesh(new PlaneGeometry(900, 900), new MeshStandardMaterial({ color: COLOURS.table }));
+  table.position.set(150, 0, -0.5);
+  tableGroup.add(table);
+  const grid = new GridHelper(900, 18, 0x55606c, 0x3a424c);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.set(150, 0, 0);
+  tableGroup.add(grid);
+  if (model?.sortingArea) tableGroup.add(flatShape(model.sortingArea, COLOURS.sorting, 0.6));
+  for (const area of model?.areas ?? []) tableGroup.add(flatShape(area, COLOURS.area, 0.4));
+  for (const bin of model?.bins ?? []) tableGroup.add(binShape(bin));
+  scene.add(tableGroup);
+  showLegend(model);
+}
+
+function showLegend(model) {
+  const swatch = (colour) => el('span', { class: 'swatch', style: `background:#${new Color(colour).getHexString()}` });
+  const items = [];
+  if (model?.sortingArea) items.push(el('li', {}, swatch(COLOURS.sorting), 'sorting area'));
+  for (const bin of model?.bins ?? []) items.push(el('li', {}, swatch(COLOURS.bin), `bin: ${bin.name}`));
+  for (const area of model?.areas ?? []) items.push(el('li', {}, swatch(COLOURS.area), `area: ${area.name}`));
+  items.push(el('li', {}, swatch(COLOURS.reachable), 'Cartesian target (red when unreachable)'));
+  $('#arm-legend').replaceChildren(...items);
+}
+
+function showTarget(target) {
+  if (targetMarker) scene.remove(targetMarker);
+  targetMarker = null;
+  if (!target || target.x_mm === null || target.x_mm === undefined) return requestRender();
+  const colour = target.reachable === null ? COLOURS.pending : target.reachable ? COLOURS.reachable : COLOURS.unreachable;
+  targetMarker = new Group();
+  targetMarker.add(new Mesh(new SphereGeometry(10, 16, 12), new MeshBasicMaterial({ color: colour })));
+  const drop = new BufferGeometry().setFromPoints([new Vector3(0, 0, 0), new Vector3(0, 0, -(target.z_mm ?? 0))]);
+  targetMarker.add(new Line(drop, new LineBasicMaterial({ color: colour })));
+  targetMarker.position.set(target.x_mm, target.y_mm ?? 0, target.z_mm ?? 0);
+  scene.add(targetMarker);
+  $('#arm-target').textContent = `target x ${fmt(target.x_mm, 0)} · y ${fmt(target.y_mm, 0)} · z ${fmt(target.z_mm, 0)} mm${target.reachable === false ? ' — unreachable' : ''}`;
+  requestRender();
+}
+
+function hasWebGl() {
+  const probe = document.createElement('canvas');
+  return Boolean(probe.getContext('webgl2') || probe.getContext('webgl'));
+}
+
+function createScene(host) {
+  renderer = new WebGLRenderer({ antialias: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+  renderer.setSize(host.clientWidth, host.clientHeight);
+  host.append(renderer.domElement);
+  renderer.domElement.setAttribute('aria-label', '3D view of the arm; drag to orbit, scroll to zoom');
+  scene = new Scene();
+  scene.background = new Color(0x1b1f24);
+  camera = new PerspectiveCamera(45, host.clientWidth / host.clientHeight, 5, 5000);
+  camera.up.set(0, 0, 1);
+  camera.position.set(650, -560, 480);
+  scene.add(new AmbientLight(0xffffff, 0.7));
+  const sun = new DirectionalLight(0xffffff, 1.6);
+  sun.position.set(300, -400, 800);
+  scene.add(sun);
+  controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.set(150, 0, 100);
+  controls.update();
+  controls.addEventListener('change', requestRender);
+  new ResizeObserver(() => {
+    renderer.setSize(host.clientWidth, host.clientHeight);
+    camera.aspect = host.clientWidth / Math.max(host.clientHeight, 1);
+    camera.updateProjectionMatrix();
+    requestRender();
+  }).observe(host);
+}
+
+function applyModel(model) {
+  chain = chainFromModel(model);
+  buildArm();
+  buildTable(model);
+  showJoints();
+  showTarget(store.get('target'));
+}
+
+export async function loadArmModel() {
+  try {
+    store.set('model', readArmModel(await api.get('/api/arm/model')));
+  } catch (error) {
+    if (error.status !== 0) showError('Load the arm model', error);
+  }
+}
+
+export function mountArmView() {
+  const host = $('#arm-view');
+  if (!hasWebGl()) {
+    host.append(el('p', { class: 'muted', text: 'The 3D view needs WebGL, which this browser does not offer. The joint table shows the same angles.' }));
+    return;
+  }
+  createScene(host);
+  applyModel(null);
+  store.on('model', applyModel);
+  for (const key of ['joints', 'gripper', 'pose']) store.on(key, showJoints);
+  store.on('target', showTarget);
+}

@@ -1,0 +1,107 @@
+// The link to the arm and to the server: link state (also in the header), the stream's state,
+// the API token, the serial ports, connect and disconnect, and who holds the control lease.
+import { $, el } from './dom.js';
+import * as api from './api-client.js';
+import * as store from './store.js';
+import { command } from './command.js';
+import { connectStream } from './ws-stream.js';
+import { loadToken, saveToken, isRemembered } from './token-store.js';
+import { takeLease, releaseLease } from './lease.js';
+import { readLink } from './contract.js';
+import { refreshStatus } from './live-state.js';
+import { showError } from './notices.js';
+
+const LINK_TONE = { connected: 'ok', ready: 'ok', online: 'ok', connecting: 'warn', handshake: 'warn', reconnecting: 'warn' };
+
+function linkTone(state) {
+  if (state === 'server unreachable') return 'bad';
+  return LINK_TONE[state] ?? 'bad';
+}
+
+function showLink(link) {
+  for (const badge of [$('#link-badge'), $('#link-state')]) {
+    badge.textContent = link.state;
+    badge.dataset.tone = linkTone(link.state);
+  }
+  $('#link-url').textContent = link.url ? `at ${link.url}` : '';
+  $('#link-message').textContent = link.message ?? '';
+}
+
+function showStream(ws) {
+  const words = {
+    connecting: 'connecting…',
+    live: 'live',
+    retrying: `reconnecting in ${ws.retryInS ?? 1} s`,
+    refused: `refused: ${ws.message ?? 'check the token'}`,
+  };
+  $('#ws-state').textContent = words[ws.state] ?? ws.state;
+  $('#ws-state').dataset.tone = ws.state === 'live' ? 'ok' : ws.state === 'refused' ? 'bad' : 'warn';
+}
+
+function showAuth(auth) {
+  $('#token-message').textContent = auth.refused
+    ? 'The server refused this API token (401). Enter the token armd printed when it first started.'
+    : '';
+}
+
+function showLease() {
+  const lease = store.get('lease') ?? { held: false };
+  const mine = Boolean(store.get('myLease')?.id);
+  let words = 'nobody: the arm is free to take';
+  if (mine) words = 'you (this page)';
+  else if (lease.held) words = lease.holder ? `another operator (${lease.holder})` : 'another operator';
+  $('#lease-holder').textContent = words;
+  $('#lease-badge').textContent = mine ? 'you have control' : lease.held ? 'controlled elsewhere' : 'nobody in control';
+  $('#lease-badge').dataset.tone = mine ? 'ok' : lease.held ? 'warn' : 'idle';
+  $('#lease-take').hidden = mine;
+  $('#lease-release').hidden = !mine;
+}
+
+async function loadPorts() {
+  const select = $('#port-list');
+  try {
+    const ports = await api.get('/api/ports');
+    select.replaceChildren(...(ports ?? []).map((port) => el('option', { value: port.path, text: port.description ? `${port.path} — ${port.description}` : port.path })));
+    if (!ports?.length) select.append(el('option', { value: '', text: 'no serial ports found' }));
+  } catch (error) {
+    showError('List serial ports', error);
+  }
+}
+
+function saveTokenFromForm(event) {
+  event.preventDefault();
+  saveToken($('#token').value.trim(), $('#token-remember').checked);
+  store.update('auth', { refused: false });
+  connectStream();
+  refreshStatus().catch(() => {});
+  loadPorts();
+}
+
+async function connectLink() {
+  const url = $('#device-url').value.trim() || $('#port-list').value;
+  if (!url) return showError('Connect', { message: 'choose a serial port or enter a device URL' });
+  const answer = await command('Connect', 'POST', '/api/connection', { url });
+  if (answer) store.set('link', readLink(answer.link ?? answer));
+}
+
+async function disconnectLink() {
+  const answer = await command('Disconnect', 'DELETE', '/api/connection');
+  if (answer) store.set('link', readLink(answer.link ?? answer));
+}
+
+export function mountConnectionPanel() {
+  $('#token').value = loadToken();
+  $('#token-remember').checked = isRemembered();
+  $('#token-form').addEventListener('submit', saveTokenFromForm);
+  $('#ports-refresh').addEventListener('click', loadPorts);
+  $('#link-connect').addEventListener('click', connectLink);
+  $('#link-disconnect').addEventListener('click', disconnectLink);
+  $('#lease-take').addEventListener('click', takeLease);
+  $('#lease-release').addEventListener('click', releaseLease);
+  store.on('link', showLink);
+  store.on('ws', showStream);
+  store.on('auth', showAuth);
+  store.on('lease', showLease);
+  store.on('myLease', showLease);
+  loadPorts();
+}

@@ -1,0 +1,47 @@
+// Keeps the store's view of the arm current: the WebSocket pushes changes as they happen, and a
+// slower poll of /api/status fills in whatever the stream does not carry (and notices when the
+// server goes away).
+import * as api from './api-client.js';
+import * as store from './store.js';
+import * as stream from './ws-stream.js';
+import { readStatus, readJoints, readGripper, readPose, readLink, readJob, readLease, readIr } from './contract.js';
+
+const POLL_WHILE_LIVE_MS = 3000;
+const POLL_WITHOUT_STREAM_MS = 1000;
+
+function applyStatus(status) {
+  for (const [key, value] of Object.entries(status)) {
+    if (value !== null || key === 'job') store.set(key, value);
+  }
+}
+
+async function poll() {
+  try {
+    applyStatus(readStatus(await api.get('/api/status')));
+  } catch (error) {
+    const state = error.status === 0 ? 'server unreachable' : error.status === 401 ? 'token refused' : 'server error';
+    store.set('link', { state, url: null, message: error.status === 0 ? null : error.message });
+  } finally {
+    setTimeout(poll, stream.isLive() ? POLL_WHILE_LIVE_MS : POLL_WITHOUT_STREAM_MS);
+  }
+}
+
+function onJoints(data) {
+  if (Array.isArray(data)) return store.set('joints', readJoints(data));
+  if (data?.joints) store.set('joints', readJoints(data.joints));
+  if (data?.gripper) store.set('gripper', readGripper(data.gripper));
+  if (data?.pose) store.set('pose', readPose(data.pose));
+}
+
+export function refreshStatus() {
+  return api.get('/api/status').then((raw) => applyStatus(readStatus(raw)));
+}
+
+export function startLiveState() {
+  stream.onTopic('joints', onJoints);
+  stream.onTopic('link', (data) => store.set('link', readLink(data?.link ?? data)));
+  stream.onTopic('job', (data) => store.set('job', readJob(data)));
+  stream.onTopic('lease', (data) => store.set('lease', readLease(data?.lease ?? data)));
+  stream.onTopic('ir', (data) => store.set('ir', readIr(data)));
+  poll();
+}

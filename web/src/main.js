@@ -1,0 +1,65 @@
+// Wires the panels to the live state and starts talking to the server.
+import './styles.css';
+import * as store from './store.js';
+import { watchControls, refreshControls } from './controls.js';
+import { restoreLease } from './lease.js';
+import { connectStream } from './ws-stream.js';
+import { startLiveState } from './live-state.js';
+import { mountEstop } from './estop.js';
+import { mountConnectionPanel } from './connection-panel.js';
+import { mountJogPanel } from './jog-panel.js';
+import { mountCartesianPanel } from './cartesian-panel.js';
+import { mountIrChart } from './ir-chart.js';
+import { mountArmView, loadArmModel } from './arm-view.js';
+import { mountSortControls } from './sort-controls.js';
+import { mountEventLog } from './event-log.js';
+import { mountHistoryTable, loadHistory } from './history-table.js';
+import { mountStatsPanel } from './stats-panel.js';
+import { mountTeachPanel, loadPoses } from './teach-panel.js';
+
+function loadReferenceData() {
+  loadArmModel();
+  loadPoses();
+  loadHistory();
+}
+
+// When the server comes back (or the token is corrected) the model, poses and history may have
+// been missed, so they are fetched again.
+function reloadWhenBack() {
+  let wasReachable = true;
+  let wasRefused = false;
+  store.on('server', (server) => {
+    if (server.reachable && !wasReachable) loadReferenceData();
+    wasReachable = server.reachable;
+  });
+  store.on('auth', (auth) => {
+    if (!auth.refused && wasRefused) loadReferenceData();
+    wasRefused = auth.refused;
+  });
+}
+
+function start() {
+  store.set('server', { reachable: true });
+  store.set('auth', { refused: false });
+  mountEstop();
+  mountConnectionPanel();
+  mountJogPanel();
+  mountCartesianPanel();
+  mountIrChart();
+  mountArmView();
+  mountSortControls();
+  mountEventLog();
+  mountStatsPanel();
+  mountTeachPanel();
+  mountHistoryTable();
+  watchControls();
+  restoreLease();
+  refreshControls();
+  connectStream();
+  startLiveState();
+  loadArmModel();
+  loadPoses();
+  reloadWhenBack();
+}
+
+start();
