@@ -1,0 +1,32 @@
+# Asio, Beast and Boost.System are header-only in 1.81.
+find_package(Boost 1.81 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Beast itself is compiled only in listener.cpp, http_session.cpp and websocket_session.cpp; the
+# rest (routing, auth, lease, hub, static files, metrics) is plain C++ so route code stays quick
+# to build.
+add_library(armd_api STATIC
+    api_token.cpp
+    auth_throttle.cpp
+    builtin_routes.cpp
+    control_lease.cpp
+    http_session.cpp
+    listener.cpp
+    metrics.cpp
+    openapi.cpp
+    origin_policy.cpp
+    path_resolver.cpp
+    request_context.cpp
+    request_pipeline.cpp
+    response.cpp
+    router.cpp
+    server.cpp
+    static_files.cpp
+    websocket_session.cpp
+    ws_hub.cpp)
+target_link_libraries(armd_api
+    PUBLIC armd_common armd_log Boost::headers nlohmann_json::nlohmann_json
+    PRIVATE Threads::Threads)
+# Boost and json headers come in as SYSTEM (imported targets), so their warnings are not ours.
+target_compile_definitions(armd_api PUBLIC BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)
+armd_warnings(armd_api)

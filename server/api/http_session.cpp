@@ -1,0 +1,256 @@
+#include "api/http_session.hpp"
+
+#include <boost/asio/as_tuple.hpp>
+#include <boost/asio/co_spawn.hpp>
+#include <boost/asio/detached.hpp>
+#include <boost/asio/use_awaitable.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+#include "api/origin_policy.hpp"
+#include "api/request_pipeline.hpp"
+#include "api/server_state.hpp"
+#include "api/websocket_session.hpp"
+#include "common/log.hpp"
+
+namespace armd::api {
+namespace {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+constexpr auto use_tuple = net::as_tuple(net::use_awaitable);
+using BeastRequest = http::request<http::string_body>;
+using BeastResponse = http::response<http::string_body>;
+
+constexpr std::size_t kReadChunk = 4096;
+// After an error answer the client may still be sending a body we refused; reading (and
+// discarding) a bounded amount before closing keeps the kernel from resetting the connection
+// before the client has read our answer.
+constexpr std::size_t kDrainLimit = 1024 * 1024;
+constexpr std::chrono::seconds kDrainTimeout{1};
+
+bool is_http_parse_error(const boost::system::error_code& ec) {
+    return ec.category() == http::make_error_code(http::error::bad_method).category() &&
+           ec != http::error::end_of_stream && ec != http::error::partial_message;
+}
+
+Request to_request(BeastRequest&& req, const std::string& client_address) {
+    Request out;
+    out.method = std::string(req.method_string());
+    out.target = std::string(req.target());
+    for (const auto& field : req) {
+        std::string name(field.name_string());
+        std::ranges::transform(name, name.begin(), [](unsigned char c) { return std::tolower(c); });
+        out.headers.emplace_back(std::move(name), std::string(field.value()));
+    }
+    out.body = std::move(req.body());
+    out.client_address = client_address;
+    return out;
+}
+
+BeastResponse to_beast(Response&& res, unsigned version, bool keep_alive, bool head) {
+    BeastResponse out{static_cast<http::status>(res.status), version};
+    out.set(http::field::server, "armd");
+    if (!res.content_type.empty()) out.set(http::field::content_type, res.content_type);
+    for (auto& [name, value] : res.headers) out.insert(name, value);
+    out.keep_alive(keep_alive);
+    out.body() = std::move(res.body);
+    out.prepare_payload();
+    // HEAD keeps the Content-Length of the GET answer but sends no body.
+    if (head) out.body().clear();
+    return out;
+}
+
+class HttpSession : public Session, public std::enable_shared_from_this<HttpSession> {
+public:
+    HttpSession(std::shared_ptr<ServerState> state, net::ip::tcp::socket socket)
+        : state_(std::move(state)), stream_(std::move(socket)) {
+        boost::system::error_code ec;
+        client_address_ = stream_.socket().remote_endpoint(ec).address().to_string();
+    }
+
+    ~HttpSession() override { state_->remove_session(id_); }
+
+    void begin(bool over_limit) {
+        id_ = state_->add_session(shared_from_this());
+        net::co_spawn(stream_.get_executor(), run(shared_from_this(), over_limit), net::detached);
+    }
+
+    // Idle or mid-read: drop now. Handling: finish the response, then close.
+    void shutdown() override {
+        stop_requested_ = true;
+        if (!handling_) stream_.cancel();
+    }
+
+private:
+    static net::awaitable<void> run(std::shared_ptr<HttpSession> self, bool over_limit) {
+        if (over_limit) {
+            co_await self->refuse_over_limit();
+        } else {
+            co_await self->serve();
+        }
+    }
+
+    net::awaitable<void> serve() {
+        for (;;) {
+            const bool arrived = co_await wait_for_request();
+            if (!arrived) co_return;
+            http::request_parser<http::string_body> parser;
+            const bool complete = co_await read_request(parser);
+            if (!complete) co_return;
+            BeastRequest req = parser.release();
+            if (beast::websocket::is_upgrade(req)) {
+                co_await upgrade(std::move(req));
+                co_return;
+            }
+            const bool keep_alive = co_await respond(std::move(req));
+            if (!keep_alive) {
+                co_await drain_and_close();
+                co_return;
+            }
+        }
+    }
+
+    // Between requests the idle timeout applies; once a byte arrives the read timeout does.
+    net::awaitable<bool> wait_for_request() {
+        if (buffer_.size() > 0) co_return !stop_requested_;
+        stream_.expires_after(state_->config.limits.idle_timeout);
+        auto [ec, n] = co_await stream_.async_read_some(buffer_.prepare(kReadChunk), use_tuple);
+        if (ec) co_return false;
+        buffer_.commit(n);
+        co_return !stop_requested_;
+    }
+
+    net::awaitable<bool> read_request(http::request_parser<http::string_body>& parser) {
+        const auto& limits = state_->config.limits;
+        parser.header_limit(static_cast<std::uint32_t>(limits.max_header_bytes));
+        parser.body_limit(limits.max_body_bytes);
+        stream_.expires_after(limits.read_timeout);
+        auto [ec, n] = co_await http::async_read(stream_, buffer_, parser, use_tuple);
+        if (!ec) co_return true;
+        std::optional<Response> answer = read_error_answer(ec);
+        if (answer) co_await answer_and_close(*answer);
+        co_return false;
+    }
+
+    // Network failures and timeouts get no answer: there is nobody left to read it.
+    static std::optional<Response> read_error_answer(const boost::system::error_code& ec) {
+        if (ec == http::error::header_limit) {
+            return error_response(431, "headers_too_large", "the request headers are too large");
+        }
+        if (ec == http::error::body_limit) {
+            return error_response(413, "payload_too_large", "the request body is too large");
+        }
+        if (is_http_parse_error(ec)) return error_response(400, "bad_request", "malformed request");
+        return std::nullopt;
+    }
+
+    // Returns whether to keep the connection open for the next request.
+    net::awaitable<bool> respond(BeastRequest&& req) {
+        handling_ = true;
+        const unsigned version = req.version();
+        const bool head = req.method() == http::verb::head;
+        const bool client_keep_alive = req.keep_alive();
+        RequestContext ctx(to_request(std::move(req), client_address_));
+        // GCC 12 mis-destroys temporaries in full-expressions containing co_await, so every
+        // co_await here stands alone in a declaration.
+        Handled handled = co_await handle_request(*state_, ctx);
+        count(ctx.method(), handled);
+        const bool keep_alive = client_keep_alive && !stop_requested_ && !state_->stopping;
+        BeastResponse response = to_beast(std::move(handled.response), version, keep_alive, head);
+        const bool written = co_await write(response);
+        co_return written && keep_alive;
+    }
+
+    void count(const std::string& method, const Handled& handled) {
+        state_->metrics
+            .counter("armd_http_requests_total", "HTTP requests by route and status",
+                     {{"method", method},
+                      {"route", handled.route},
+                      {"status", std::to_string(handled.response.status)}})
+            .inc();
+        log::debug("http.request", {{"client", client_address_}, {"method", method},
+                                    {"route", handled.route},
+                                    {"status", handled.response.status}});
+    }
+
+    net::awaitable<bool> write(BeastResponse& response) {
+        stream_.expires_after(state_->config.limits.write_timeout);
+        auto [ec, n] = co_await http::async_write(stream_, response, use_tuple);
+        handling_ = false;
+        co_return !ec;
+    }
+
+    net::awaitable<void> answer_and_close(Response& response) {
+        handling_ = true;
+        BeastResponse out = to_beast(std::move(response), 11, false, false);
+        const bool written = co_await write(out);
+        if (written) co_await drain_and_close();
+    }
+
+    net::awaitable<void> drain_and_close() {
+        boost::system::error_code ec;
+        stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+        stream_.expires_after(kDrainTimeout);
+        std::size_t drained = 0;
+        char scratch[kReadChunk];
+        while (drained < kDrainLimit) {
+            auto [read_ec, n] = co_await stream_.async_read_some(net::buffer(scratch), use_tuple);
+            if (read_ec) break;
+            drained += n;
+        }
+        stream_.close();
+    }
+
+    net::awaitable<void> refuse_over_limit() {
+        http::request_parser<http::string_body> parser;
+        const bool arrived = co_await wait_for_request();
+        if (!arrived) co_return;
+        const bool complete = co_await read_request(parser);
+        if (!complete) co_return;
+        Response refusal =
+            error_response(503, "unavailable", "too many connections; try again later");
+        co_await answer_and_close(refusal);
+    }
+
+    net::awaitable<void> upgrade(BeastRequest&& req) {
+        const std::string_view target = req.target();
+        if (target.substr(0, target.find('?')) != "/ws") {
+            Response missing = error_response(404, "not_found", "WebSocket is at /ws");
+            co_await answer_and_close(missing);
+            co_return;
+        }
+        const auto origin = req.find(http::field::origin);
+        const std::optional<std::string_view> origin_value =
+            origin == req.end() ? std::nullopt : std::optional<std::string_view>(origin->value());
+        if (!origin_allowed(origin_value, req[http::field::host], state_->config.allowed_origins)) {
+            Response refused =
+                error_response(403, "forbidden_origin", "WebSocket from this Origin refused");
+            co_await answer_and_close(refused);
+            co_return;
+        }
+        start_websocket_session(state_, std::move(stream_), std::move(req), client_address_);
+    }
+
+    std::shared_ptr<ServerState> state_;
+    beast::tcp_stream stream_;
+    beast::flat_buffer buffer_;
+    std::string client_address_;
+    std::uint64_t id_ = 0;
+    bool handling_ = false;
+    bool stop_requested_ = false;
+};
+
+}  // namespace
+
+void start_http_session(const std::shared_ptr<ServerState>& state, net::ip::tcp::socket socket,
+                        bool over_limit) {
+    std::make_shared<HttpSession>(state, std::move(socket))->begin(over_limit);
+}
+
+}  // namespace armd::api

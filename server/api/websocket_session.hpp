@@ -1,0 +1,20 @@
+#pragma once
+// Internal: hands an upgraded HTTP connection to the WebSocket session. Beast types appear here,
+// so only http_session.cpp and websocket_session.cpp include it.
+#include <boost/beast/core/tcp_stream.hpp>
+#include <boost/beast/http/message.hpp>
+#include <boost/beast/http/string_body.hpp>
+
+#include <memory>
+#include <string>
+
+namespace armd::api {
+
+struct ServerState;
+
+void start_websocket_session(const std::shared_ptr<ServerState>& state,
+                             boost::beast::tcp_stream stream,
+                             boost::beast::http::request<boost::beast::http::string_body> upgrade,
+                             std::string client_address);
+
+}  // namespace armd::api
