@@ -1,0 +1,184 @@
+// Sorting cycle time per object in the simulator (simulated seconds, from the first IR sample of
+// an object's reading to the arm back at the measure pose), mode 2 on config/scenarios/default.json
+// (short and tall objects in turn), beside the same cycle's legs planned the paper's way (one
+// servo at a time) and with every servo at once regardless of the supply (the speed-only lower
+// bound), at the same speed caps. Goals (issue 5): <= 0.5x one-at-a-time, <= 1.25x the bound.
+#include <boost/asio/co_spawn.hpp>
+#include <boost/asio/io_context.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "arm/config_loader.hpp"
+#include "arm/inverse_kinematics.hpp"
+#include "arm/kinematics.hpp"
+#include "motion/joint_move.hpp"
+#include "sim/sim_host.hpp"
+#include "sorting/sorting_service.hpp"
+
+namespace {
+
+using namespace armd;
+using motion::ArmState;
+using motion::Strategy;
+
+constexpr double kTimeFactor = 4.0;
+
+template <typename T>
+T must(Result<T> r, const char* what) {
+    if (!r.ok()) {
+        std::fprintf(stderr, "%s: %s: %s\n", what, r.error().code.c_str(), r.error().message.c_str());
+        std::exit(1);
+    }
+    return std::move(r.value());
+}
+
+ArmState down_at(const arm::ArmConfig& arm, Eigen::Vector3d p, const ArmState& near, double width) {
+    return {must(arm::solve_ik(arm, arm::Pose{p, -std::numbers::pi / 2, 0.0}, near.q), "pose"), width};
+}
+
+struct Legs {
+    double serial_s = 0.0;
+    double bound_s = 0.0;
+};
+
+// The arm states a sort cycle passes through for an object of this height (as SortCycle moves),
+// each leg planned with both references.
+Legs reference_legs(const motion::MotionModel& model, const sorting::SortingConfig& config, double height_m,
+                    const Eigen::Vector3d& bucket) {
+    const auto& arm = model.arm;
+    const auto& c = config.settings.clearances;
+    const double open = arm.gripper.calibration.open_width_m;
+    const ArmState measure{config.poses.measure.q, open};
+    const arm::Ray ray = arm::sensor_ray(arm, measure.q);
+    Eigen::Vector3d top = ray.origin_m + (arm.geometry.table_z_m - ray.origin_m.z()) / ray.direction.z() * ray.direction;
+    top.z() += height_m;
+    const double grasp = std::min(height_m, std::max(c.min_grasp_height_m, c.grasp_fraction * height_m));
+    std::vector<ArmState> states{measure};
+    const bool ambiguous = config.settings.thresholds.baseline_m - height_m < 0.100;
+    if (ambiguous) {
+        Eigen::Vector3d up = arm::grip_frame(arm.geometry, measure.q).translation();
+        up.z() += config.settings.measurement.raise_m;
+        states.push_back(down_at(arm, up, measure, open));
+    }
+    const ArmState above = down_at(arm, top + Eigen::Vector3d(0, 0, c.approach_m), states.back(), open);
+    const ArmState at = down_at(arm, {top.x(), top.y(), grasp}, above, open);
+    states.insert(states.end(), {above, at, {at.q, c.grip_width_m}, {above.q, c.grip_width_m},
+                                 {measure.q, c.grip_width_m}});
+    const ArmState drop = down_at(arm, bucket, states.back(), c.grip_width_m);
+    states.insert(states.end(), {drop, {drop.q, open}, measure});
+    Legs legs;
+    for (std::size_t i = 1; i < states.size(); ++i) {
+        legs.serial_s += must(motion::plan_joint_move(model, states[i - 1], states[i], Strategy::one_at_a_time), "leg")
+                             .duration_s();
+        legs.bound_s +=
+            must(motion::plan_joint_move(model, states[i - 1], states[i], Strategy::unbounded), "leg").duration_s();
+    }
+    return legs;
+}
+
+}  // namespace
+
+int main() {
+    const std::string file = ARMD_CONFIG_DIR "/al5d.json";
+    const auto arm = must(arm::load_arm_config(file), "config");
+    std::ifstream in(file);
+    const auto document = nlohmann::json::parse(in);
+    const auto sensor = must(sensor::sensor_model_from_config(document), "sensor");
+    const auto config = must(sorting::parse_sorting_config(document, arm), "sorting config");
+    const auto model = must(motion::make_motion_model(arm, {}), "motion model");
+    const auto scenario = must(sim::load_scenario(ARMD_CONFIG_DIR "/scenarios/default.json"), "scenario");
+
+    const auto dir = std::filesystem::temp_directory_path() / ("armd-bench-sorting-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(file, dir / "al5d.json");
+
+    sim::SimOptions sim_options;
+    sim_options.time_factor = kTimeFactor;
+    sim::SimHost sim(arm, sensor, scenario, sim_options);
+    boost::asio::io_context io;
+    device::DeviceOptions options;
+    options.url = sim.pty_path();
+    options.settings = device::board_settings_from_arm(arm);
+    options.settings.watchdog_ms = 20000;
+    options.settings.report_ms = 20;  // the moving flags' latency is part of every leg
+    options.heartbeat_interval = std::chrono::milliseconds(50);
+    device::Device device(io.get_executor(), options, arm, sensor);
+    auto store = must(store::Store::open((dir / "bench.sqlite").string()), "store");
+    sorting::SortingService service(io.get_executor(), device, store, model, sensor, config, dir / "al5d.json");
+
+    const int count = static_cast<int>(scenario.objects.size()) * 2;
+    std::optional<sorting::JobSnapshot> ended;
+    boost::asio::co_spawn(
+        io,
+        [&]() -> boost::asio::awaitable<void> {
+            device.start();
+            must(co_await device.wait_ready(std::chrono::seconds(20)), "connect");
+            must(service.start_job({sorting::SortMode::by_bucket, count, std::nullopt}), "start");
+            ended = co_await service.wait_until_idle();
+        },
+        [&](std::exception_ptr) {
+            device.stop();
+            io.stop();
+        });
+    io.run();
+    if (!ended || ended->state != sorting::JobState::completed) {
+        std::fprintf(stderr, "job did not complete: %s\n", ended ? ended->message.c_str() : "-");
+        return 1;
+    }
+    store::ObjectQuery query;
+    query.filter.job_id = ended->id;
+    query.limit = 1000;
+    const auto rows = must(store.query_objects(query), "query").rows;
+
+    const Eigen::Vector3d left = arm::grip_frame(arm.geometry, config.poses.bucket_left.q).translation();
+    const Eigen::Vector3d right = arm::grip_frame(arm.geometry, config.poses.bucket_right.q).translation();
+    const auto& m = config.settings.measurement;
+    const double reading_s = (m.settle_samples + m.samples) * sensor.update_period_s;
+    std::printf("sort cycle, mode 2, %s\n%s, speed margin %.0f %%, budget %d mA, status report %d ms, "
+                "time factor %.0f\n\n",
+                scenario.name.c_str(), arm.name.c_str(), model.settings.speed_margin * 100, model.budget_ma,
+                options.settings.report_ms, kTimeFactor);
+    std::printf("%-8s %6s %12s %14s %12s %10s %10s\n", "object", "n", "simulated", "one-at-a-time", "speed bound",
+                "/ serial", "/ bound");
+    double sim_total = 0, serial_total = 0, bound_total = 0;
+    int n_total = 0;
+    for (const auto& spec : scenario.objects) {
+        double sum = 0;
+        int n = 0;
+        for (const auto& row : rows) {
+            // Each row to the scenario object whose height is nearest its measured one.
+            const auto nearest = std::ranges::min_element(scenario.objects, {}, [&](const sim::ObjectSpec& o) {
+                return std::abs(o.height_m - row.height_m);
+            });
+            if (&*nearest == &spec) {
+                sum += row.cycle_time_s;
+                ++n;
+            }
+        }
+        const bool tall = config.settings.thresholds.baseline_m - spec.height_m < config.settings.thresholds.tall_below_m;
+        const int readings = tall ? 3 : 2;  // the reading, the higher one when ambiguous, the check after the pick
+        const Legs legs = reference_legs(model, config, spec.height_m, tall ? right : left);
+        const double serial = legs.serial_s + readings * reading_s;
+        const double bound = legs.bound_s + readings * reading_s;
+        const double simulated = sum / n;
+        std::printf("%-8.0f %6d %10.3f s %12.3f s %10.3f s %10.3f %10.3f\n", spec.height_m * 1000, n, simulated, serial,
+                    bound, simulated / serial, simulated / bound);
+        std::printf("%-8s %6s %12s %12.3f s %10.3f s %10s %10s   (motion alone)\n", "", "", "", legs.serial_s,
+                    legs.bound_s, "", "");
+        sim_total += sum;
+        n_total += n;
+        serial_total += serial * n;
+        bound_total += bound * n;
+    }
+    std::printf("\nall %d objects: simulated %.3f s per object; one-at-a-time %.3f s; bound %.3f s\n", n_total,
+                sim_total / n_total, serial_total / n_total, bound_total / n_total);
+    std::printf("ratio to one-at-a-time %.3f (goal <= 0.5), to the bound %.3f (goal <= 1.25)\n",
+                sim_total / serial_total, sim_total / bound_total);
+    std::printf("each reference includes the same IR readings: %.3f s each (%d samples at %.1f ms)\n", reading_s,
+                m.settle_samples + m.samples, sensor.update_period_s * 1000);
+    std::filesystem::remove_all(dir);
+    return 0;
+}

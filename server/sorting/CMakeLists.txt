@@ -1,0 +1,29 @@
+# The paper's sort modes as coroutine procedures on the device, measurement and jobs
+# (docs/sorting.md).
+find_package(Boost 1.81 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(armd_sorting STATIC
+    baseline_calibration.cpp
+    classifier.cpp
+    config_fields.cpp
+    destinations.cpp
+    job.cpp
+    job_runner.cpp
+    job_signal.cpp
+    json_sections.cpp
+    measurement.cpp
+    plan_runner.cpp
+    sensor_reading.cpp
+    sort_cycle.cpp
+    sort_mode.cpp
+    sort_settings.cpp
+    sorting_config.cpp
+    sorting_service.cpp
+    taught_poses.cpp)
+target_link_libraries(armd_sorting
+    PUBLIC armd_device armd_motion armd_store armd_sensor armd_arm armd_common armd_log
+           Boost::headers nlohmann_json::nlohmann_json)
+armd_warnings(armd_sorting)
+# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
+target_compile_options(armd_sorting PRIVATE -Wno-mismatched-new-delete)

@@ -1,0 +1,193 @@
+#include "sorting/job_runner.hpp"
+
+#include "sorting/plan_runner.hpp"
+
+namespace armd::sorting {
+namespace {
+
+using boost::asio::awaitable;
+
+store::Timestamp now() {
+    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
+}
+
+Error invalid_transition(JobState from, const char* to) {
+    return make_error("invalid_transition",
+                      "cannot " + std::string(to) + " a job that is " + std::string(to_string(from)));
+}
+
+std::string describe(const Error& e) { return e.code + ": " + e.message; }
+
+}  // namespace
+
+JobRunner::JobRunner(SortContext context, store::Store& store, JobSnapshot snapshot, JobEvents events)
+    : ctx_(context),
+      store_(store),
+      snapshot_(std::move(snapshot)),
+      events_(std::move(events)),
+      cycle_(context),
+      destinations_(context.model.arm, context.config.poses, snapshot_.params.mode) {}
+
+Status JobRunner::pause() {
+    if (snapshot_.state != JobState::running) return invalid_transition(snapshot_.state, "pause");
+    set_state(JobState::pausing);
+    return Ok{};
+}
+
+Status JobRunner::resume() {
+    if (snapshot_.state != JobState::pausing && snapshot_.state != JobState::paused)
+        return invalid_transition(snapshot_.state, "resume");
+    set_state(JobState::running);
+    ctx_.signal.notify();
+    return Ok{};
+}
+
+Status JobRunner::stop() {
+    if (snapshot_.state != JobState::running && snapshot_.state != JobState::pausing &&
+        snapshot_.state != JobState::paused)
+        return invalid_transition(snapshot_.state, "stop");
+    set_state(JobState::stopping);
+    ctx_.signal.notify();
+    return Ok{};
+}
+
+void JobRunner::abort(Error why) { ctx_.signal.abort(std::move(why)); }
+
+void JobRunner::set_state(JobState state) {
+    snapshot_.state = state;
+    events_.transition(snapshot_);
+}
+
+void JobRunner::set_phase(JobPhase phase) {
+    if (snapshot_.phase == phase) return;
+    snapshot_.phase = phase;
+    events_.transition(snapshot_);
+}
+
+void JobRunner::finish(JobState state, std::string message) {
+    snapshot_.state = state;
+    snapshot_.phase = JobPhase::idle;
+    snapshot_.message = std::move(message);
+    snapshot_.ended_at = now();
+    if (auto ended = store_.finish_job(snapshot_.id, job_status(state), snapshot_.message, *snapshot_.ended_at);
+        !ended)
+        snapshot_.message += " (not saved: " + ended.error().message + ")";
+    events_.transition(snapshot_);
+}
+
+awaitable<void> JobRunner::run() {
+    const Status ended = co_await sort_objects();
+    if (ctx_.signal.aborted()) {
+        finish(JobState::aborted, ctx_.signal.aborted()->message);
+    } else if (!ended) {
+        // A full placement area is the job's natural end for mode 3, not a fault.
+        const bool full = ended.error().code == "area_full";
+        finish(full ? JobState::stopped : JobState::error, full ? ended.error().message : describe(ended.error()));
+    } else if (completed_) {
+        finish(JobState::completed, *completed_);
+    } else {
+        finish(JobState::stopped, "stopped by request after " + std::to_string(snapshot_.sorted()) + " objects");
+    }
+}
+
+bool JobRunner::done_counting() const {
+    return snapshot_.params.count && snapshot_.sorted() >= *snapshot_.params.count;
+}
+
+awaitable<Status> JobRunner::safe_point() {
+    if (snapshot_.state == JobState::pausing) set_state(JobState::paused);
+    while (snapshot_.state == JobState::paused && !ctx_.signal.aborted()) {
+        set_phase(JobPhase::idle);
+        co_await ctx_.signal.wait(std::chrono::steady_clock::time_point::max());
+    }
+    if (ctx_.signal.aborted()) co_return *ctx_.signal.aborted();
+    co_return Ok{};
+}
+
+awaitable<Status> JobRunner::sort_objects() {
+    if (auto ready = co_await cycle_.go_to_measure_pose(); !ready) co_return ready;
+    std::optional<std::uint32_t> empty_since;
+    for (;;) {
+        if (auto safe = co_await safe_point(); !safe) co_return safe;
+        if (snapshot_.state == JobState::stopping) co_return Ok{};
+        if (done_counting()) {
+            completed_ = "sorted " + std::to_string(snapshot_.sorted()) + " objects";
+            co_return Ok{};
+        }
+        set_phase(JobPhase::measuring);
+        auto look = co_await cycle_.look();
+        if (!look) co_return look.error();
+        if (!look->object) {
+            // The board's clock, from the samples themselves: a faster simulator just empties sooner.
+            if (!empty_since) empty_since = look->reading.first_ms;
+            const auto until = snapshot_.params.until_empty_s;
+            if (until && look->reading.last_ms - *empty_since >= *until * 1000) {
+                completed_ = "the sorting area stayed empty for " + std::to_string(*until).substr(0, 5) + " s";
+                co_return Ok{};
+            }
+            continue;
+        }
+        empty_since.reset();
+        const ObjectReading& object = *look->object;
+        if (!object.flagged.empty()) {
+            if (auto saved = record(object, "sorting_area", store::Outcome::flagged, look->reading.first_ms); !saved)
+                co_return saved;
+            co_return make_error("ambiguous_reading", object.flagged + "; the object is left on the area");
+        }
+        auto sorted = co_await sort_one(object, look->reading.first_ms);
+        if (!sorted) co_return sorted.error();
+    }
+}
+
+awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::uint32_t started_ms) {
+    auto destination = destinations_.next(object.height_class);
+    if (!destination) co_return destination.error();
+    set_phase(JobPhase::picking);
+    if (auto picked = co_await cycle_.pick(object); !picked) co_return picked.error();
+    set_phase(JobPhase::verifying);
+    auto cleared = co_await cycle_.area_cleared();
+    if (!cleared) co_return cleared.error();
+    if (!*cleared) {
+        // The jaws closed on nothing: recorded, never counted as sorted; the next look retries.
+        if (auto saved = record(object, "sorting_area", store::Outcome::dropped, started_ms); !saved)
+            co_return saved.error();
+        if (++failed_grasps_ >= ctx_.config.settings.grasp_attempts)
+            co_return make_error("grasp_failed", "the object is still on the sorting area after " +
+                                                     std::to_string(failed_grasps_) + " picks");
+        co_return false;
+    }
+    failed_grasps_ = 0;
+    set_phase(JobPhase::placing);
+    if (auto placed = co_await cycle_.place(*destination, object); !placed) co_return placed.error();
+    destinations_.fill(object.height_class);
+    set_phase(JobPhase::returning);
+    if (auto back = co_await cycle_.return_to_measure_pose(); !back) co_return back.error();
+    if (auto saved = record(object, destination->name, store::Outcome::placed, started_ms); !saved)
+        co_return saved.error();
+    co_return true;
+}
+
+Status JobRunner::record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+                         std::uint32_t started_ms) {
+    store::SortedObject row;
+    row.job_id = snapshot_.id;
+    row.time = now();
+    row.mode = to_int(snapshot_.params.mode);
+    row.raw_samples = object.reading.raw;
+    row.distance_m = object.distance_m;
+    row.height_m = object.height_m;
+    row.height_class = object.flagged.empty() ? object.height_class : store::HeightClass::unknown;
+    row.confidence = object.reading.confidence;
+    row.destination = destination;
+    row.cycle_time_s = static_cast<double>(ctx_.device.state().board_time_ms - started_ms) / 1000.0;
+    row.outcome = outcome;
+    auto id = store_.record_object(row);
+    if (!id) return id.error();
+    row.id = *id;
+    if (auto job = store_.get_job(snapshot_.id)) snapshot_.counts = job->counts;
+    events_.object(row);
+    events_.transition(snapshot_);
+    return Ok{};
+}
+
+}  // namespace armd::sorting

@@ -1,0 +1,59 @@
+#pragma once
+// One job from start to end: the loop of the paper's programs (look, pick, check, place, come
+// back, record) with the job's state machine around it (job.hpp). Pauses and stops take effect at
+// safe points (the arm at the measure pose, nothing held); an abort at the next wakeup.
+#include <boost/asio/awaitable.hpp>
+#include <functional>
+
+#include "common/result.hpp"
+#include "sorting/destinations.hpp"
+#include "sorting/job.hpp"
+#include "sorting/sort_cycle.hpp"
+#include "store/store.hpp"
+
+namespace armd::sorting {
+
+struct JobEvents {
+    std::function<void(const JobSnapshot&)> transition;
+    std::function<void(const store::SortedObject&)> object;
+};
+
+class JobRunner {
+public:
+    // The job already exists in the store (snapshot.id); run() ends it there.
+    JobRunner(SortContext context, store::Store& store, JobSnapshot snapshot, JobEvents events);
+
+    boost::asio::awaitable<void> run();
+
+    // Error code "invalid_transition" when the state does not allow it.
+    Status pause();
+    Status resume();
+    Status stop();
+    void abort(Error why);
+
+    const JobSnapshot& snapshot() const { return snapshot_; }
+
+private:
+    // The loop; its Status is how the job ended when it did not end by itself.
+    boost::asio::awaitable<Status> sort_objects();
+    // One object from its reading to its row; false when the object is still on the area.
+    boost::asio::awaitable<Result<bool>> sort_one(const ObjectReading& object, std::uint32_t started_ms);
+    boost::asio::awaitable<Status> safe_point();
+    Status record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+                  std::uint32_t started_ms);
+    void set_state(JobState state);
+    void set_phase(JobPhase phase);
+    void finish(JobState state, std::string message);
+    bool done_counting() const;
+
+    SortContext ctx_;
+    store::Store& store_;
+    JobSnapshot snapshot_;
+    JobEvents events_;
+    SortCycle cycle_;
+    Destinations destinations_;
+    int failed_grasps_ = 0;
+    std::optional<std::string> completed_;  // set when the job reached its end by itself
+};
+
+}  // namespace armd::sorting

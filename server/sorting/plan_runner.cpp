@@ -1,0 +1,103 @@
+#include "sorting/plan_runner.hpp"
+
+#include <array>
+
+namespace armd::sorting {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Which channels have finished their last command, from the status reports that followed it.
+class ChannelTracker {
+public:
+    void issued(const arm::ChannelSet& channels, std::uint64_t reports_seen) {
+        for (std::size_t c = 0; c < channels.size(); ++c) {
+            if (!channels[c]) continue;
+            pending_[c] = true;
+            issued_at_[c] = reports_seen;
+        }
+    }
+    void on_status(const device::DeviceState& s) {
+        for (std::size_t c = 0; c < pending_.size(); ++c) {
+            if (pending_[c] && s.counters.status_reports > issued_at_[c] && !s.moving[c]) pending_[c] = false;
+        }
+    }
+    bool finished(const arm::ChannelSet& channels) const {
+        for (std::size_t c = 0; c < channels.size(); ++c) {
+            if (channels[c] && pending_[c]) return false;
+        }
+        return true;
+    }
+
+private:
+    std::array<bool, arm::kChannelCount> pending_{};
+    std::array<std::uint64_t, arm::kChannelCount> issued_at_{};
+};
+
+std::vector<device::ServoTarget> group_of(const motion::MotionStep& step) {
+    std::vector<device::ServoTarget> group;
+    for (const auto& t : step.targets) {
+        device::ServoTarget target{t.channel, t.pulse_us, std::nullopt};
+        if (t.speed_us_per_s > 0) target.speed_us_per_s = t.speed_us_per_s;
+        group.push_back(target);
+    }
+    return group;
+}
+
+// A safety net only: several times the plan, plus the link's worst reply and report latency.
+Clock::time_point deadline_for(const motion::MotionPlan& plan) {
+    return Clock::now() + std::chrono::milliseconds(static_cast<long>(plan.duration_s() * 4000)) +
+           std::chrono::seconds(5);
+}
+
+// Until the channels have finished, or the job is aborted, the device fails, or the deadline.
+boost::asio::awaitable<Status> wait_channels(device::Device& device, JobSignal& signal, const ChannelTracker& tracker,
+                                             arm::ChannelSet channels, Clock::time_point deadline) {
+    for (;;) {
+        if (signal.aborted()) co_return *signal.aborted();
+        if (auto fault = device_fault(device.state())) co_return *fault;
+        if (tracker.finished(channels)) co_return Ok{};
+        if (!co_await signal.wait(deadline) && Clock::now() >= deadline)
+            co_return make_error(device::errors::timeout, "a move took far longer than planned");
+    }
+}
+
+}  // namespace
+
+std::optional<Error> device_fault(const device::DeviceState& state) {
+    if (state.link != device::LinkState::ready)
+        return make_error(device::errors::link_down, "link " + std::string(to_string(state.link)) + ": " + state.reason);
+    if (state.firmware == device::FirmwareState::estop || state.firmware == device::FirmwareState::alarm) {
+        std::string why = "motion stopped: " + std::string(to_string(state.firmware));
+        if (state.last_alarm) why += " (" + state.last_alarm->text + ")";
+        return make_error("stopped", why);
+    }
+    return std::nullopt;
+}
+
+boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, JobSignal& signal,
+                                                    const motion::MotionPlan& plan) {
+    ChannelTracker tracker;
+    PlanReport report;
+    std::uint64_t ir_seen = device.state().ir.total();
+    auto subscription = device.subscribe([&](const device::DeviceState& s, const device::DeviceEvent& e) {
+        if (e.kind == device::EventKind::status) tracker.on_status(s);
+        if (s.ir.total() > ir_seen) {
+            for (const auto& sample : s.ir.latest(static_cast<std::size_t>(s.ir.total() - ir_seen)))
+                report.ir_raw.push_back(sample.raw);
+            ir_seen = s.ir.total();
+        }
+        signal.notify();
+    });
+    const auto deadline = deadline_for(plan);
+    for (const auto& step : plan.steps) {
+        if (auto ready = co_await wait_channels(device, signal, tracker, step.after, deadline); !ready) co_return ready.error();
+        auto sent = co_await device.move(group_of(step), std::chrono::milliseconds(step.duration_ms));
+        if (!sent) co_return sent.error();
+        tracker.issued(step.channels(), device.state().counters.status_reports);
+    }
+    if (auto done = co_await wait_channels(device, signal, tracker, plan.channels(), deadline); !done) co_return done.error();
+    co_return report;
+}
+
+}  // namespace armd::sorting

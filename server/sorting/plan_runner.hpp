@@ -1,0 +1,30 @@
+#pragma once
+// Executes a motion plan on the device as motion_plan.hpp prescribes: steps in order, each issued
+// once the channels it waits on have finished, "finished" meaning a status report received after
+// the channel's last command shows it still. Driven by the device's events only, never by a
+// clock: a slower or faster arm just takes longer or shorter.
+#include <boost/asio/awaitable.hpp>
+#include <vector>
+
+#include "common/result.hpp"
+#include "device/device.hpp"
+#include "motion/motion_plan.hpp"
+#include "sorting/job_signal.hpp"
+
+namespace armd::sorting {
+
+// What the sensor saw while the plan ran, for the stuck-sensor watch.
+struct PlanReport {
+    std::vector<int> ir_raw;
+};
+
+// Error codes: those of Device::move, "link_down" (the link left ready), "stopped" (the firmware
+// went to Estop or Alarm), "aborted" (the job signal's abort; its message), "timeout" (the plan
+// took far longer than planned: a servo or the link is failing).
+boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, JobSignal& signal,
+                                                    const motion::MotionPlan& plan);
+
+// Between plans: an error if the link is down or the firmware stopped, else nothing.
+std::optional<Error> device_fault(const device::DeviceState& state);
+
+}  // namespace armd::sorting

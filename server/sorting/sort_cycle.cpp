@@ -1,0 +1,163 @@
+#include <cmath>
+#include "sorting/sort_cycle.hpp"
+
+#include "arm/kinematics.hpp"
+#include "motion/cartesian_path.hpp"
+#include "motion/channel_pulses.hpp"
+#include "motion/joint_move.hpp"
+#include "motion/pick_place.hpp"
+#include "sorting/classifier.hpp"
+#include "sorting/plan_runner.hpp"
+#include "sorting/sensor_reading.hpp"
+
+namespace armd::sorting {
+namespace {
+
+using boost::asio::awaitable;
+
+std::string mm(double m) { return std::to_string(static_cast<int>(std::lround(m * 1000))) + " mm"; }
+
+// Where the sensor's axis meets the work surface: the sorting area's centre as the arm sees it.
+Eigen::Vector3d sensor_hit(const arm::ArmConfig& arm, const arm::JointVector& q) {
+    const arm::Ray ray = arm::sensor_ray(arm, q);
+    const double t = (arm.geometry.table_z_m - ray.origin_m.z()) / ray.direction.z();
+    return ray.origin_m + t * ray.direction;
+}
+
+// One channel after another, each alone and immediate: the firmware does not know where an
+// uncommanded servo is, so no ramp (and no current schedule) can be planned for it.
+motion::MotionPlan one_by_one(const std::vector<std::pair<int, int>>& channel_pulses) {
+    motion::MotionPlan plan;
+    int previous = -1;
+    for (const auto& [channel, pulse] : channel_pulses) {
+        motion::MotionStep step;
+        step.targets.push_back({channel, pulse, 0});
+        if (previous >= 0) step.after.set(static_cast<std::size_t>(previous));
+        plan.steps.push_back(step);
+        previous = channel;
+    }
+    return plan;
+}
+
+}  // namespace
+
+SortCycle::SortCycle(SortContext context)
+    : ctx_(context), watch_(context.config.settings.measurement.stuck_window) {}
+
+awaitable<Status> SortCycle::run(Result<motion::MotionPlan> plan, const char* what) {
+    if (!plan) co_return make_error(plan.error().code, std::string(what) + ": " + plan.error().message);
+    auto report = co_await run_plan(ctx_.device, ctx_.signal, *plan);
+    if (!report) co_return make_error(report.error().code, std::string(what) + ": " + report.error().message);
+    state_ = plan->end;
+    for (const int raw : report->ir_raw) {
+        if (watch_.moving_sample(raw))
+            co_return make_error("sensor_stuck", "the IR sensor is stuck: it read " + std::to_string(raw) + " for " +
+                                                     std::to_string(ctx_.config.settings.measurement.stuck_window) +
+                                                     " samples in a row while the arm moved");
+    }
+    co_return Ok{};
+}
+
+awaitable<Status> SortCycle::move_unknown_channels() {
+    const auto start = pose_state(ctx_.config.poses.start);
+    const auto pulses = motion::channel_pulses(ctx_.model.arm, start);
+    if (!pulses) co_return pulses.error();
+    std::vector<std::pair<int, int>> unknown;
+    const auto& now = ctx_.device.state().pulses_us;
+    for (int ch = 0; ch < arm::kChannelCount; ++ch) {
+        if (now[static_cast<std::size_t>(ch)] == 0) unknown.emplace_back(ch, (*pulses)[static_cast<std::size_t>(ch)]);
+    }
+    if (unknown.empty()) co_return Ok{};
+    co_return co_await run(one_by_one(unknown), "first move of uncommanded servos");
+}
+
+awaitable<Status> SortCycle::go_to_measure_pose() {
+    if (auto fault = device_fault(ctx_.device.state())) co_return *fault;
+    if (auto first = co_await move_unknown_channels(); !first) co_return first;
+    const auto& s = ctx_.device.state();
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        if (!s.joint_rad[static_cast<std::size_t>(i)] || !s.gripper_width_m)
+            co_return make_error("position_unknown", "the device does not report every joint's position");
+        state_.q[i] = *s.joint_rad[static_cast<std::size_t>(i)];
+    }
+    state_.gripper_width_m = *s.gripper_width_m;
+    if (auto home = co_await run(motion::plan_joint_move(ctx_.model, state_, pose_state(ctx_.config.poses.start)),
+                                 "to the start pose");
+        !home)
+        co_return home;
+    co_return co_await return_to_measure_pose();
+}
+
+awaitable<Result<Look>> SortCycle::look() {
+    const auto& settings = ctx_.config.settings;
+    auto low = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, settings.measurement);
+    if (!low) co_return low.error();
+    Look look{*low, std::nullopt};
+    if (!occupied(*low, settings.thresholds)) co_return look;
+    ObjectReading object{*low, low->distance.distance_m, 0.0, store::HeightClass::unknown, false, {}};
+    if (low->ambiguous()) {
+        arm::Pose up = arm::grip_pose(ctx_.model.arm.geometry, state_.q);
+        up.position_m.z() += settings.measurement.raise_m;
+        if (auto raised = co_await run(motion::plan_straight_line(ctx_.model, state_, up), "raise to re-measure");
+            !raised)
+            co_return raised.error();
+        auto high = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, settings.measurement);
+        if (!high) co_return high.error();
+        object.reading = *high;
+        object.raised = true;
+        const auto resolved = resolve_ambiguous(*low, *high, settings.measurement.raise_m, ctx_.sensor,
+                                                settings.measurement.consistency_v);
+        if (!resolved) {
+            object.flagged = "ambiguous reading: " + mm(low->distance.distance_m) + " on the far branch, and " +
+                             mm(high->distance.distance_m) + " from " + mm(settings.measurement.raise_m) +
+                             " higher does not agree with it";
+            look.object = object;
+            co_return look;
+        }
+        object.distance_m = *resolved;
+    }
+    object.height_m = settings.thresholds.baseline_m - object.distance_m;
+    object.height_class = classify(object.distance_m, settings.thresholds);
+    look.object = object;
+    co_return look;
+}
+
+double SortCycle::grasp_height(const ObjectReading& object) const {
+    const auto& c = ctx_.config.settings.clearances;
+    return std::min(object.height_m, std::max(c.min_grasp_height_m, c.grasp_fraction * object.height_m));
+}
+
+awaitable<Status> SortCycle::pick(const ObjectReading& object) {
+    const auto& c = ctx_.config.settings.clearances;
+    Eigen::Vector3d top = sensor_hit(ctx_.model.arm, ctx_.config.poses.measure.q);
+    top.z() += object.height_m;
+    const motion::PickTarget target{top, grasp_height(object), c.approach_m, c.grip_width_m, 0.0};
+    co_return co_await run(motion::plan_pick(ctx_.model, state_, target), "pick");
+}
+
+awaitable<Result<bool>> SortCycle::area_cleared() {
+    const motion::ArmState measure{ctx_.config.poses.measure.q, state_.gripper_width_m};
+    if (auto moved = co_await run(motion::plan_joint_move(ctx_.model, state_, measure), "to the measure pose");
+        !moved)
+        co_return moved.error();
+    auto reading = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, ctx_.config.settings.measurement);
+    if (!reading) co_return reading.error();
+    co_return !occupied(*reading, ctx_.config.settings.thresholds);
+}
+
+awaitable<Status> SortCycle::place(const Destination& destination, const ObjectReading& object) {
+    const auto& c = ctx_.config.settings.clearances;
+    motion::PlaceTarget target{destination.point_m, 0.0, ctx_.model.arm.gripper.calibration.open_width_m, 0.0};
+    if (destination.is_slot) {
+        target.release_m.z() = ctx_.model.arm.geometry.table_z_m + c.release_lift_m + grasp_height(object);
+        target.clearance_m = c.place_m;
+    }
+    co_return co_await run(motion::plan_place(ctx_.model, state_, target), "place");
+}
+
+awaitable<Status> SortCycle::return_to_measure_pose() {
+    co_return co_await run(motion::plan_joint_move(ctx_.model, state_, pose_state(ctx_.config.poses.measure)),
+                           "to the measure pose");
+}
+
+}  // namespace armd::sorting

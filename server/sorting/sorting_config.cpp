@@ -1,0 +1,73 @@
+#include "sorting/sorting_config.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
+
+#include "sorting/json_sections.hpp"
+
+namespace armd::sorting {
+namespace {
+
+Result<std::string> read_text(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return make_error("config_unreadable", "cannot read " + file.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+Status write_atomically(const std::filesystem::path& file, const std::string& text) {
+    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out) {
+            std::filesystem::remove(temp);
+            return make_error("config_unwritable", "cannot write " + temp.string());
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, file, ec);
+    if (ec) {
+        std::filesystem::remove(temp);
+        return make_error("config_unwritable", "cannot replace " + file.string() + ": " + ec.message());
+    }
+    return Ok{};
+}
+
+}  // namespace
+
+Result<SortingConfig> parse_sorting_config(const nlohmann::json& document, const arm::ArmConfig& arm) {
+    if (!document.is_object() || !document.contains("poses"))
+        return make_error("invalid_config", "poses: missing");
+    auto poses = parse_poses(document.at("poses"), arm);
+    if (!poses) return poses.error();
+    auto settings = parse_sorting_settings(document.contains("sorting") ? document.at("sorting")
+                                                                        : nlohmann::json::object());
+    if (!settings) return settings.error();
+    return SortingConfig{*poses, *settings};
+}
+
+Result<SortingConfig> load_sorting_config(const std::filesystem::path& file, const arm::ArmConfig& arm) {
+    auto text = read_text(file);
+    if (!text) return text.error();
+    const auto document = nlohmann::json::parse(*text, nullptr, false);
+    if (document.is_discarded()) return make_error("config_syntax", file.string() + " is not valid JSON");
+    return parse_sorting_config(document, arm);
+}
+
+Status save_sorting_config(const std::filesystem::path& file, const SortingConfig& config) {
+    auto text = read_text(file);
+    if (!text) return text.error();
+    auto with_poses = replace_section(*text, "poses", poses_to_json(config.poses));
+    if (!with_poses) return with_poses.error();
+    auto with_both = replace_section(*with_poses, "sorting", sorting_settings_to_json(config.settings));
+    if (!with_both) return with_both.error();
+    return write_atomically(file, *with_both);
+}
+
+}  // namespace armd::sorting

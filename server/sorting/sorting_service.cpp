@@ -1,0 +1,200 @@
+#include <cmath>
+#include "sorting/sorting_service.hpp"
+
+#include <boost/asio/co_spawn.hpp>
+#include <boost/asio/detached.hpp>
+#include <nlohmann/json.hpp>
+
+#include "arm/kinematics.hpp"
+#include "common/log.hpp"
+#include "sorting/baseline_calibration.hpp"
+#include "sorting/job_runner.hpp"
+#include "sorting/plan_runner.hpp"
+
+namespace armd::sorting {
+namespace {
+
+using boost::asio::awaitable;
+
+store::Timestamp now() {
+    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
+}
+
+// The coroutine owns what the job needs beyond the service: its runner and its signal.
+awaitable<void> run_job(std::shared_ptr<JobRunner> runner, std::shared_ptr<JobSignal> signal) {
+    co_await runner->run();
+    (void)signal;
+}
+
+Error no_job() { return make_error("no_job", "no job is running"); }
+
+}  // namespace
+
+SortingService::SortingService(boost::asio::any_io_executor executor, device::Device& device, store::Store& store,
+                               motion::MotionModel model, sensor::SensorModel sensor, SortingConfig config,
+                               std::filesystem::path config_file)
+    : executor_(std::move(executor)),
+      device_(device),
+      store_(store),
+      model_(std::move(model)),
+      sensor_(std::move(sensor)),
+      config_(std::move(config)),
+      config_file_(std::move(config_file)) {}
+
+SortingService::~SortingService() {
+    if (job_) job_->abort(make_error("interrupted", "the service shut down"));
+}
+
+bool SortingService::busy() const { return job_ != nullptr || calibrating_; }
+
+std::optional<JobSnapshot> SortingService::current_job() const {
+    if (job_) return job_->snapshot();
+    return last_;
+}
+
+Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
+    if (busy()) return make_error("job_running", "a job is running: stop or abort it first");
+    if (auto valid = validate(params); !valid) return valid.error();
+    if (auto fault = device_fault(device_.state())) return *fault;
+    auto job = store_.create_job(to_int(params.mode), to_json(params), now());
+    if (!job) return job.error();
+    JobSnapshot snapshot;
+    snapshot.id = job->id;
+    snapshot.params = params;
+    snapshot.started_at = job->started_at;
+    auto signal = std::make_shared<JobSignal>(executor_);
+    JobEvents events{[this](const JobSnapshot& s) { on_transition(s); },
+                     [this](const store::SortedObject& o) { object_observers_.publish(o); }};
+    job_ = std::make_shared<JobRunner>(SortContext{device_, *signal, model_, sensor_, config_}, store_, snapshot,
+                                       std::move(events));
+    log::info("sorting.job_start", {{"job", snapshot.id}, {"mode", to_int(params.mode)}});
+    job_observers_.publish(job_->snapshot());
+    boost::asio::co_spawn(executor_, run_job(job_, signal), boost::asio::detached);
+    return job_->snapshot();
+}
+
+void SortingService::on_transition(const JobSnapshot& snapshot) {
+    const bool ended = is_final(snapshot.state);
+    if (ended) {
+        last_ = snapshot;
+        job_.reset();
+        log::info("sorting.job_end", {{"job", snapshot.id},
+                                      {"status", std::string(to_string(snapshot.state))},
+                                      {"message", snapshot.message}});
+    }
+    job_observers_.publish(snapshot);
+    if (ended) idle_observers_.publish(snapshot);
+}
+
+Result<JobSnapshot> SortingService::pause() {
+    if (!job_) return no_job();
+    if (auto done = job_->pause(); !done) return done.error();
+    return job_->snapshot();
+}
+
+Result<JobSnapshot> SortingService::resume() {
+    if (!job_) return no_job();
+    if (auto done = job_->resume(); !done) return done.error();
+    return job_->snapshot();
+}
+
+Result<JobSnapshot> SortingService::stop() {
+    if (!job_) return no_job();
+    if (auto done = job_->stop(); !done) return done.error();
+    return job_->snapshot();
+}
+
+awaitable<std::optional<JobSnapshot>> SortingService::wait_until_idle() {
+    if (!job_) co_return std::nullopt;
+    JobSignal idle(executor_);
+    std::optional<JobSnapshot> ended;
+    auto subscription = idle_observers_.subscribe([&](const std::optional<JobSnapshot>& s) {
+        ended = s;
+        idle.notify();
+    });
+    while (job_) co_await idle.wait(std::chrono::steady_clock::time_point::max());
+    co_return ended;
+}
+
+awaitable<Result<JobSnapshot>> SortingService::abort() {
+    if (!job_) co_return no_job();
+    job_->abort(make_error("aborted", "aborted by request"));
+    if (auto held = co_await device_.hold(); !held)
+        log::warn("sorting.abort_hold", {{"error", held.error().message}});
+    // The job may have ended while the hold was on the line: its final snapshot is last_ either way.
+    co_await wait_until_idle();
+    co_return *last_;
+}
+
+awaitable<Result<std::optional<JobSnapshot>>> SortingService::emergency_stop() {
+    auto stopped = co_await device_.emergency_stop();
+    std::optional<JobSnapshot> ended;
+    if (job_) {
+        job_->abort(make_error("emergency_stop", "emergency stop"));
+        co_await wait_until_idle();
+        ended = last_;
+    }
+    if (!stopped) co_return stopped.error();
+    co_return ended;
+}
+
+Subscription SortingService::subscribe_jobs(std::function<void(const JobSnapshot&)> observer) {
+    return job_observers_.subscribe(std::move(observer));
+}
+
+Subscription SortingService::subscribe_objects(std::function<void(const store::SortedObject&)> observer) {
+    return object_observers_.subscribe(std::move(observer));
+}
+
+Result<TaughtPose> SortingService::teach_pose(std::string_view name) {
+    SortingConfig updated = config_;
+    TaughtPose* pose = find_pose(updated.poses, name);
+    if (!pose) return make_error("unknown_pose", "no pose is called " + std::string(name));
+    if (busy()) return make_error("job_running", "poses cannot be taught while a job runs");
+    const auto& s = device_.state();
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        const auto& q = s.joint_rad[static_cast<std::size_t>(i)];
+        if (!q) return make_error("position_unknown", model_.arm.joints[static_cast<std::size_t>(i)].name +
+                                                          " has no known position");
+        const auto& joint = model_.arm.joints[static_cast<std::size_t>(i)];
+        if (!joint.limits.contains(*q, 1e-6))
+            return make_error("invalid_config", "poses." + std::string(name) + ": " + joint.name +
+                                                    " is outside its limits");
+        pose->q[i] = *q;
+    }
+    if (!s.gripper_width_m) return make_error("position_unknown", "the gripper has no known position");
+    pose->gripper_width_m = *s.gripper_width_m;
+    if (auto saved = save_sorting_config(config_file_, updated); !saved) return saved.error();
+    const TaughtPose taught = *pose;
+    config_ = std::move(updated);
+    log::info("sorting.pose_taught", {{"pose", std::string(name)}});
+    return taught;
+}
+
+awaitable<Result<double>> SortingService::calibrate_baseline() {
+    if (busy()) co_return make_error("job_running", "the baseline cannot be calibrated while a job runs");
+    calibrating_ = true;
+    JobSignal signal(executor_);
+    auto baseline = co_await measure_baseline(SortContext{device_, signal, model_, sensor_, config_});
+    calibrating_ = false;
+    if (!baseline) co_return baseline.error();
+    SortingConfig updated = config_;
+    updated.settings.thresholds.baseline_m = *baseline;
+    if (auto saved = save_sorting_config(config_file_, updated); !saved) co_return saved.error();
+    config_ = std::move(updated);
+    log::info("sorting.baseline", {{"baseline_mm", *baseline * 1000}});
+    co_return *baseline;
+}
+
+nlohmann::ordered_json SortingService::poses_json() const {
+    auto poses = poses_to_json(config_.poses);
+    for (const std::string_view name : kPoseNames) {
+        const Eigen::Vector3d p = arm::grip_frame(model_.arm.geometry, find_pose(config_.poses, name)->q).translation();
+        poses[std::string(name)]["grip_mm"] = {std::round(p.x() * 1e4) / 10, std::round(p.y() * 1e4) / 10,
+                                               std::round(p.z() * 1e4) / 10};
+    }
+    const auto settings = sorting_settings_to_json(config_.settings);
+    return {{"poses", poses}, {"thresholds", settings["thresholds"]}};
+}
+
+}  // namespace armd::sorting

@@ -1,0 +1,90 @@
+#pragma once
+// What the server calls: jobs (one at a time), their controls, teaching poses, calibrating the
+// baseline, and the events of both. Everything runs on the server's io_context thread; the job
+// itself is a coroutine spawned there. Destroy the service only when no job runs (abort() and
+// wait_until_idle() first): a job's coroutine uses the service's device, store and config.
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/awaitable.hpp>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string_view>
+
+#include "common/result.hpp"
+#include "device/device.hpp"
+#include "motion/motion_model.hpp"
+#include "sensor/sensor_config.hpp"
+#include "sorting/job.hpp"
+#include "sorting/observers.hpp"
+#include "sorting/sorting_config.hpp"
+#include "store/store.hpp"
+
+namespace armd::sorting {
+
+class JobRunner;
+
+class SortingService {
+public:
+    // config_file is where teach_pose() and calibrate_baseline() save the two sections.
+    SortingService(boost::asio::any_io_executor executor, device::Device& device, store::Store& store,
+                   motion::MotionModel model, sensor::SensorModel sensor, SortingConfig config,
+                   std::filesystem::path config_file);
+    ~SortingService();
+    SortingService(const SortingService&) = delete;
+    SortingService& operator=(const SortingService&) = delete;
+
+    // Creates the job in the store and starts it. Error codes: "job_running" (a job or the
+    // calibration runs: 409), "invalid_parameters", "link_down", "stopped" (the board is in
+    // Estop or Alarm: 422), and the store's.
+    Result<JobSnapshot> start_job(const JobParams& params);
+    // Error codes: "no_job" (none runs: 409), "invalid_transition" (409).
+    Result<JobSnapshot> pause();
+    Result<JobSnapshot> resume();
+    Result<JobSnapshot> stop();
+    // Holds the arm now and ends the job as aborted. Error code "no_job".
+    boost::asio::awaitable<Result<JobSnapshot>> abort();
+    // The board's emergency stop, whether or not a job runs; a running job ends as aborted.
+    // The snapshot is the aborted job's, if there was one.
+    boost::asio::awaitable<Result<std::optional<JobSnapshot>>> emergency_stop();
+
+    // The running job, else the last one to end in this process, else nothing.
+    std::optional<JobSnapshot> current_job() const;
+    bool busy() const;
+    // Resumes once no job runs; the snapshot of the job that was running, if one was.
+    boost::asio::awaitable<std::optional<JobSnapshot>> wait_until_idle();
+
+    Subscription subscribe_jobs(std::function<void(const JobSnapshot&)> observer);
+    Subscription subscribe_objects(std::function<void(const store::SortedObject&)> observer);
+
+    // Sets the named pose (kPoseNames) from the arm's current joints and gripper, and saves the
+    // config. Error codes: "unknown_pose" (404), "job_running", "position_unknown" (a limp or
+    // never-commanded servo), "invalid_config" (outside the limits), "config_unwritable".
+    Result<TaughtPose> teach_pose(std::string_view name);
+    // Measures the empty area from the measure pose and saves it as the baseline (metres).
+    boost::asio::awaitable<Result<double>> calibrate_baseline();
+
+    const SortingConfig& config() const { return config_; }
+    // For GET /api/poses: every pose in joints (deg) and its grip point (mm), the slot grids,
+    // and the thresholds.
+    nlohmann::ordered_json poses_json() const;
+
+private:
+    void on_transition(const JobSnapshot& snapshot);
+
+    boost::asio::any_io_executor executor_;
+    device::Device& device_;
+    store::Store& store_;
+    motion::MotionModel model_;
+    sensor::SensorModel sensor_;
+    SortingConfig config_;
+    std::filesystem::path config_file_;
+    std::shared_ptr<JobRunner> job_;
+    std::optional<JobSnapshot> last_;
+    bool calibrating_ = false;
+    Observers<JobSnapshot> job_observers_;
+    Observers<store::SortedObject> object_observers_;
+    Observers<std::optional<JobSnapshot>> idle_observers_;
+};
+
+}  // namespace armd::sorting

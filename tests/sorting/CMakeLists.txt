@@ -1,0 +1,20 @@
+# Pure parts (config, measurement, classification) and the full stack: armsim's firmware core and
+# world behind a real pty, the Device, motion, SQLite in a temporary directory, the service.
+add_library(armd_sorting_stack STATIC stack_fixture.cpp)
+target_link_libraries(armd_sorting_stack PUBLIC armd_sorting armd_sim GTest::gtest)
+target_compile_definitions(armd_sorting_stack PUBLIC
+    ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+    ARMD_TEST_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+armd_warnings(armd_sorting_stack)
+target_compile_options(armd_sorting_stack PRIVATE -Wno-mismatched-new-delete)
+
+add_executable(armd_sorting_tests
+    config_test.cpp
+    layout_test.cpp
+    measurement_test.cpp
+    job_control_test.cpp
+    sorting_modes_test.cpp)
+target_link_libraries(armd_sorting_tests PRIVATE armd_sorting_stack GTest::gtest_main)
+armd_warnings(armd_sorting_tests)
+target_compile_options(armd_sorting_tests PRIVATE -Wno-mismatched-new-delete)
+gtest_discover_tests(armd_sorting_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sorting)
