@@ -1,0 +1,34 @@
+find_package(Boost 1.81 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+
+# The wire codec alone: pure, shared with the simulator and its tests.
+add_library(armd_device_codec
+    crc16.cpp
+    device_messages.cpp
+    line_framing.cpp)
+target_link_libraries(armd_device_codec PUBLIC armd_common)
+armd_warnings(armd_device_codec)
+
+add_library(armd_device
+    board_settings.cpp
+    command_error.cpp
+    device.cpp
+    device_connection.cpp
+    device_handshake.cpp
+    device_io.cpp
+    device_requests.cpp
+    device_state.cpp
+    ir_ring.cpp
+    pty_transport.cpp
+    serial_ports.cpp
+    serial_transport.cpp
+    state_publisher.cpp
+    tcp_transport.cpp
+    transport.cpp)
+target_link_libraries(armd_device
+    PUBLIC armd_device_codec armd_arm armd_sensor Boost::headers Threads::Threads
+    PRIVATE PkgConfig::LIBSERIALPORT)
+armd_warnings(armd_device)
+# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
+target_compile_options(armd_device PRIVATE -Wno-mismatched-new-delete)

@@ -1,0 +1,93 @@
+#pragma once
+// The board as the rest of the server sees it: one Device per arm, all I/O on the caller's
+// single-threaded executor. It keeps the link up (handshake, heartbeat, reconnect with backoff),
+// turns commands into checked, numbered lines matched to their replies, and keeps the one
+// authoritative DeviceState, published on every change. It never decides what to do: after a
+// reconnect or a board reset nothing moves until a caller says so.
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/awaitable.hpp>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arm/arm_config.hpp"
+#include "common/result.hpp"
+#include "device/board_settings.hpp"
+#include "device/command_error.hpp"
+#include "device/device_state.hpp"
+#include "device/state_publisher.hpp"
+#include "sensor/sensor_config.hpp"
+
+namespace armd::device {
+
+using namespace std::chrono_literals;
+
+struct DeviceOptions {
+    std::string url;  // serial port path, pty path or tcp://host:port
+    BoardSettings settings;
+    std::chrono::milliseconds banner_timeout = 3000ms;  // an Arduino's bootloader takes ~1-2 s
+    std::chrono::milliseconds command_timeout = 500ms;
+    std::chrono::milliseconds heartbeat_interval = 200ms;
+    std::chrono::milliseconds silence_timeout = 600ms;  // no valid line for this long: link lost
+    std::chrono::milliseconds reconnect_initial = 100ms;
+    std::chrono::milliseconds reconnect_max = 2000ms;
+    std::size_t ir_capacity = 256;
+};
+
+struct ServoTarget {
+    int channel = 0;
+    int pulse_us = 0;
+    std::optional<int> speed_us_per_s;
+};
+
+struct CommandReply {
+    std::vector<std::string> output;  // lines the command printed before its `ok`
+};
+using CommandResult = Result<CommandReply>;
+
+class DeviceCore;
+
+class Device {
+public:
+    Device(boost::asio::any_io_executor executor, DeviceOptions options, arm::ArmConfig arm,
+           sensor::SensorModel sensor);
+    ~Device();
+    Device(const Device&) = delete;
+    Device& operator=(const Device&) = delete;
+
+    // Connects and keeps connecting until stop(); a protocol mismatch stops it in `fault`.
+    void start();
+    void stop();
+
+    const DeviceState& state() const;
+    Subscription subscribe(StateObserver observer);
+
+    // Error codes: errors::timeout.
+    boost::asio::awaitable<Status> wait_ready(std::chrono::milliseconds timeout);
+
+    // One SSC-32 group: all channels start and finish together, over at least `duration`
+    // (0 = immediate unless a speed is given). Checked against the limits before it is sent.
+    boost::asio::awaitable<CommandResult> move(std::vector<ServoTarget> group, std::chrono::milliseconds duration);
+    boost::asio::awaitable<CommandResult> limp(int channel);
+    boost::asio::awaitable<CommandResult> hold();
+    boost::asio::awaitable<CommandResult> clear_alarm();
+    // Any command line, framed with a sequence number and checksum.
+    boost::asio::awaitable<CommandResult> send(std::string command);
+    // The real-time `!`, sent ahead of any queued line; done when the board reports Estop.
+    boost::asio::awaitable<Status> emergency_stop();
+    boost::asio::awaitable<Result<StatusLine>> query_status();
+
+    // Done when a status report newer than the call shows no channel moving. Error codes:
+    // errors::timeout, errors::link_down, "stopped" (Estop or Alarm ended the motion).
+    boost::asio::awaitable<Status> wait_move_finished(std::chrono::milliseconds timeout);
+    // The next n IR samples (n <= ir_capacity), oldest first.
+    boost::asio::awaitable<Result<std::vector<IrSample>>> wait_ir_samples(std::size_t n,
+                                                                       std::chrono::milliseconds timeout);
+
+private:
+    std::shared_ptr<DeviceCore> core_;
+};
+
+}  // namespace armd::device

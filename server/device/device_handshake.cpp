@@ -1,0 +1,94 @@
+// From an open port to a configured board: the banner (the board resets when the port opens),
+// the protocol check, then the settings, resent whole after every reset because the unsaved
+// ones ($K, $R, $P) are gone and the saved ones may have been changed by someone else.
+#include <map>
+
+#include "device/device_core.hpp"
+
+namespace armd::device {
+
+namespace asio = boost::asio;
+
+namespace {
+
+constexpr int supported_protocol = 1;
+
+// `$L0=500,2500` -> {"$L0", "500,2500"}.
+std::map<std::string, std::string> parse_settings(const std::vector<std::string>& lines) {
+    std::map<std::string, std::string> settings;
+    for (const auto& line : lines) {
+        const auto eq = line.find('=');
+        if (line.starts_with("$") && eq != std::string::npos) settings[line.substr(0, eq)] = line.substr(eq + 1);
+    }
+    return settings;
+}
+
+}  // namespace
+
+asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
+    const auto session = session_;
+    if (!session || !session->banner) co_return make_error(errors::link_down, "no session");
+    const auto waiter = session->banner;
+    auto banner = co_await waiter->wait(Clock::now() + options_.banner_timeout);
+    if (!banner && session_ == session) {
+        // No reset on open (a bridge without DTR, a board already running): ask for the banner.
+        write("\x18", true);
+        (void)co_await command("$I", true);
+        banner = co_await waiter->wait(Clock::now() + options_.banner_timeout);
+    }
+    if (session_ == session) session->banner.reset();
+    if (!banner) {
+        const auto waited_ms = std::to_string(2 * options_.banner_timeout.count());
+        co_return make_error("no_banner", "no ARMFW banner from " + session->stream->name() + " within " +
+                                              waited_ms + " ms: is an armd board at 115200 baud on this port?");
+    }
+    co_return std::move(*banner);
+}
+
+asio::awaitable<Status> DeviceCore::handshake(bool expect_banner) {
+    if (expect_banner) {
+        auto banner = co_await await_banner();
+        if (!banner) co_return banner.error();
+    }
+    const auto& banner = state_.banner;
+    if (!banner) co_return make_error(errors::link_down, "no banner");
+    if (banner->protocol != supported_protocol || banner->channels != channel_count) {
+        co_return make_error("protocol_mismatch",
+                             "board speaks protocol " + std::to_string(banner->protocol) + " with " +
+                                 std::to_string(banner->channels) + " channels; armd needs protocol " +
+                                 std::to_string(supported_protocol) + " with 6");
+    }
+    // A reset during configuration loses what was already sent: start over, a few times.
+    Status configured = make_error(errors::board_reset, "board kept resetting during the handshake");
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        configured = co_await configure();
+        if (configured.ok() || configured.error().code != errors::board_reset) break;
+    }
+    co_return configured;
+}
+
+asio::awaitable<Status> DeviceCore::configure() {
+    const auto session = session_;
+    if (!session) co_return make_error(errors::link_down, "no session");
+    const auto banners = session->banners;
+    if (auto r = co_await command("$K=1", true); !r) co_return r.error();
+    auto current = co_await command("$$", true);
+    if (!current) co_return current.error();
+    const auto board = parse_settings(current->output);
+    // Saved settings live in EEPROM: write only what differs, to spare its write cycles.
+    for (const auto& line : options_.settings.saved_lines()) {
+        const auto eq = line.find('=');
+        const auto it = board.find(line.substr(0, eq));
+        if (it != board.end() && it->second == line.substr(eq + 1)) continue;
+        if (auto r = co_await command(line, true); !r) co_return r.error();
+    }
+    for (const auto& line : {"$R=" + std::to_string(options_.settings.report_ms), std::string("$P=1")}) {
+        if (auto r = co_await command(line, true); !r) co_return r.error();
+    }
+    if (auto status = co_await query_status(); !status) co_return status.error();
+    if (session_ != session) co_return make_error(errors::link_down, "link lost during the handshake");
+    if (session->banners != banners) co_return make_error(errors::board_reset, "board reset during the handshake");
+    co_return Ok{};
+}
+
+}  // namespace armd::device

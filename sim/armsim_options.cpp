@@ -1,0 +1,64 @@
+#include "sim/armsim_options.hpp"
+
+#include <charconv>
+
+namespace armd::sim {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: armsim [--scenario FILE] [--config FILE] [--time-factor N] [--link PATH] [--no-pty]\n"
+    "              [--tcp PORT] [--firmware ELF] [--seed N] [--boot-delay-ms MS]\n"
+    "Control: JSON lines on stdin, e.g. {\"cmd\":\"truth\"}, {\"cmd\":\"unplug\",\"ms\":2000},\n"
+    "  {\"cmd\":\"line\",\"garbage\":0.01,\"drop\":0}, {\"cmd\":\"reset\"}, {\"cmd\":\"sensor\",\"fault\":\"stuck\"}";
+
+Error usage(const std::string& why) { return make_error("usage", why + "\n" + kUsage); }
+
+template <typename T>
+bool parse_number(const std::string& text, T& out) {
+    if constexpr (std::is_floating_point_v<T>) {
+        try {
+            std::size_t used = 0;
+            out = static_cast<T>(std::stod(text, &used));
+            return used == text.size();
+        } catch (const std::exception&) {
+            return false;
+        }
+    } else {
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+        return ec == std::errc{} && end == text.data() + text.size();
+    }
+}
+
+}  // namespace
+
+Result<ArmsimOptions> parse_armsim_options(const std::vector<std::string>& args,
+                                           const std::filesystem::path& config_dir) {
+    ArmsimOptions options;
+    options.config = config_dir / "al5d.json";
+    options.scenario = config_dir / "scenarios" / "default.json";
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& flag = args[i];
+        if (flag == "--no-pty") {
+            options.sim.pty = false;
+            continue;
+        }
+        if (flag == "--help" || flag == "-h") return usage("");
+        if (i + 1 == args.size()) return usage(flag + " needs a value");
+        const std::string& value = args[++i];
+        bool ok = true;
+        if (flag == "--scenario") options.scenario = value;
+        else if (flag == "--config") options.config = value;
+        else if (flag == "--link") options.sim.pty_link = value;
+        else if (flag == "--firmware") options.sim.firmware_elf = value;
+        else if (flag == "--time-factor") ok = parse_number(value, options.sim.time_factor) && options.sim.time_factor > 0;
+        else if (flag == "--tcp") ok = parse_number(value, options.sim.tcp_port.emplace());
+        else if (flag == "--seed") ok = parse_number(value, options.sim.seed);
+        else if (flag == "--boot-delay-ms") ok = parse_number(value, options.sim.boot_delay_ms);
+        else return usage("unknown option " + flag);
+        if (!ok) return usage("bad value for " + flag + ": " + value);
+    }
+    if (!options.sim.pty && !options.sim.tcp_port) return usage("--no-pty needs --tcp");
+    return options;
+}
+
+}  // namespace armd::sim

@@ -1,0 +1,28 @@
+#pragma once
+// A way in to the simulated board from outside: a pty or a TCP port. Opening it is what resets
+// an Arduino (the USB adapter pulses DTR), so the simulator resets the board on `opened`.
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace armd::sim {
+
+struct PortHandlers {
+    std::function<void()> opened;
+    std::function<void(std::string_view)> received;
+    std::function<void()> closed;
+};
+
+class Port {
+public:
+    virtual ~Port() = default;
+    virtual void set_handlers(PortHandlers handlers) = 0;
+    virtual void send(std::string_view bytes) = 0;
+    virtual bool is_open() const = 0;
+    // Unplugged: the client's connection breaks and no new one is possible until plugged again.
+    virtual void set_unplugged(bool unplugged) = 0;
+    // Where clients connect, for people: a pty path or 127.0.0.1:port.
+    virtual std::string address() const = 0;
+};
+
+}  // namespace armd::sim

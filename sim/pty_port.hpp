@@ -1,0 +1,53 @@
+#pragma once
+// The simulator's pseudo-terminal. A pty master cannot be told when its slave is opened, but
+// poll() reports POLLHUP while no process holds the slave: the port watches that to see a
+// client come (board reset, like DTR) and go. Unplugging closes the master, so the client reads
+// EIO at once; plugging back makes a new pty and moves the symlink to it.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <array>
+#include <deque>
+#include <filesystem>
+#include <optional>
+
+#include "sim/port.hpp"
+
+namespace armd::sim {
+
+class PtyPort final : public Port {
+public:
+    // Throws std::system_error when no pty can be made (refused configuration at start).
+    PtyPort(boost::asio::io_context& io, std::optional<std::filesystem::path> link);
+    ~PtyPort() override;
+
+    void set_handlers(PortHandlers handlers) override { handlers_ = std::move(handlers); }
+    void send(std::string_view bytes) override;
+    bool is_open() const override { return open_; }
+    void set_unplugged(bool unplugged) override;
+    std::string address() const override { return link_ ? link_->string() : slave_path_; }
+    const std::string& slave_path() const { return slave_path_; }
+
+private:
+    void create();
+    void destroy();
+    void watch();
+    void start_read();
+    void client_left();
+    void pump_writes();
+
+    boost::asio::io_context& io_;
+    std::optional<std::filesystem::path> link_;
+    std::optional<boost::asio::posix::stream_descriptor> master_;
+    boost::asio::steady_timer watch_timer_;
+    std::string slave_path_;
+    PortHandlers handlers_;
+    std::array<char, 512> buffer_{};
+    std::deque<std::string> writes_;
+    bool writing_ = false;
+    bool open_ = false;
+    bool unplugged_ = false;
+    std::uint64_t generation_ = 0;  // handlers of a destroyed master are stale
+};
+
+}  // namespace armd::sim

@@ -1,0 +1,87 @@
+#pragma once
+// The simulated arm: a board (the firmware core, or the real .elf in simavr) driving the world
+// model, reachable through a pty and/or TCP, with faults that can be switched on while it runs.
+// Runs on one io_context thread; simulated time advances at time_factor times wall time, and the
+// board and the world are stepped in small slices of it, so a fast run is the same run.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "sim/board.hpp"
+#include "sim/line_faults.hpp"
+#include "sim/port.hpp"
+#include "sim/world.hpp"
+
+namespace armd::sim {
+
+struct SimOptions {
+    double time_factor = 1.0;  // simulated seconds per wall second
+    bool pty = true;
+    std::optional<std::filesystem::path> pty_link;  // a symlink to the pty's slave
+    std::optional<std::uint16_t> tcp_port;          // 0 = any free port
+    std::optional<std::filesystem::path> firmware_elf;  // run this in simavr instead of the core
+    std::uint32_t boot_delay_ms = 500;  // the bootloader's wait after a reset (board time)
+    unsigned seed = 1;
+};
+
+// Bytes on the line since start, for the bench's share of the 115,200-baud line.
+struct LineCounters {
+    std::uint64_t to_host = 0;
+    std::uint64_t from_host = 0;
+};
+
+class Simulator {
+public:
+    // Throws std::runtime_error when the firmware cannot be loaded or no pty can be made.
+    Simulator(boost::asio::io_context& io, arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenario,
+              SimOptions options);
+    ~Simulator();
+
+    void start();
+    void stop();
+
+    std::string pty_path() const;
+    std::optional<std::uint16_t> tcp_port() const;
+    double time_factor() const { return time_factor_; }
+    std::uint32_t now_ms() const { return static_cast<std::uint32_t>(sim_us_ / 1000); }
+
+    // Faults, any time.
+    void unplug_for(std::chrono::milliseconds sim_duration);
+    void set_unplugged(bool unplugged);
+    void set_line_faults(double garbage_rate, double drop_rate) { faults_.set(garbage_rate, drop_rate); }
+    void reset_board();
+    void set_sensor_fault(SensorFault fault) { world_.set_sensor_fault(fault); }
+
+    const World& world() const { return world_; }
+    const LineCounters& line_counters() const { return line_; }
+    nlohmann::json truth() const;
+
+private:
+    void tick();
+    void advance(std::uint64_t target_us);
+    void to_host(std::string_view bytes);
+    void from_host(std::string_view bytes);
+    void port_opened();
+
+    boost::asio::io_context& io_;
+    SimOptions options_;
+    double time_factor_;
+    World world_;
+    std::unique_ptr<Board> board_;
+    std::vector<std::unique_ptr<Port>> ports_;
+    LineFaults faults_;
+    LineCounters line_;
+    boost::asio::steady_timer tick_timer_;
+    boost::asio::steady_timer unplug_timer_;
+    std::chrono::steady_clock::time_point wall_start_;
+    std::int64_t sim_start_us_ = 0;  // simulated time at wall_start_, moved back by slips
+    std::uint64_t sim_us_ = 0;
+    std::uint64_t next_ir_us_ = 0;
+    bool running_ = false;
+};
+
+}  // namespace armd::sim
