@@ -28,11 +28,13 @@ set(ARMD_COMPONENTS
     server/motion
     server/store
     server/sorting
+    server/routes
     server/api
     server/app
     sim
     tests
-    bench)
+    bench
+    fuzz)
 foreach(component IN LISTS ARMD_COMPONENTS)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
         add_subdirectory(${component})

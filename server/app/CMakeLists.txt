@@ -6,8 +6,13 @@ add_executable(armd
     arm_cli.cpp
     fk_ik_commands.cpp
     statics_command.cpp
-    workspace_command.cpp)
-target_link_libraries(armd PRIVATE armd_arm armd_common nlohmann_json::nlohmann_json)
+    workspace_command.cpp
+    serve_command.cpp serve_options.cpp app_config.cpp appliance.cpp appliance_shutdown.cpp)
+target_link_libraries(armd PRIVATE armd_arm armd_common nlohmann_json::nlohmann_json armd_routes armd_sim)
 target_compile_definitions(armd PRIVATE
-    ARMD_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/al5d.json")
+    ARMD_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/al5d.json"
+    ARMD_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/config/scenarios/default.json"
+    ARMD_DEFAULT_WEB_ROOT="${PROJECT_SOURCE_DIR}/web/dist")
+# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
+target_compile_options(armd PRIVATE -Wno-mismatched-new-delete)
 armd_warnings(armd)

@@ -15,6 +15,8 @@ struct Subcommand {
 };
 
 constexpr std::array kSubcommands = {
+    Subcommand{"serve", "the appliance: HTTP/WebSocket API and the page, on the arm or the simulator",
+               armd::app::run_serve},
     Subcommand{"fk", "forward kinematics: link frames and grip pose for 5 joint angles (deg)",
                armd::app::run_fk},
     Subcommand{"ik", "inverse kinematics: every solution for a grip point (mm) and pitch (deg)",

@@ -13,5 +13,6 @@ int run_fk(Args args);
 int run_ik(Args args);
 int run_statics(Args args);
 int run_workspace(Args args);
+int run_serve(Args args);
 
 }  // namespace armd::app

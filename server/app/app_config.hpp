@@ -1,0 +1,32 @@
+#pragma once
+// The config file's sections for `armd serve`, loaded and checked before anything starts, and
+// the table layout the page draws.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "arm/arm_config.hpp"
+#include "common/result.hpp"
+#include "motion/motion_model.hpp"
+#include "sensor/sensor_config.hpp"
+#include "sim/scenario.hpp"
+#include "sorting/sorting_config.hpp"
+
+namespace armd::app {
+
+struct AppConfig {
+    arm::ArmConfig arm;
+    sensor::SensorModel sensor;
+    sorting::SortingConfig sorting;
+    motion::MotionModel motion;
+};
+
+// Every section validated; the error names the file and the field.
+Result<AppConfig> load_app_config(const std::filesystem::path& file);
+
+// The scenario's table in millimetres (sorting area, bins, placement areas).
+nlohmann::json layout_from_scenario(const sim::Scenario& scenario);
+// Without a scenario: the taught poses' grip points stand for where things are.
+nlohmann::json layout_from_poses(const AppConfig& config);
+
+}  // namespace armd::app

@@ -1,0 +1,161 @@
+#include "app/appliance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "api/api_token.hpp"
+#include "common/log.hpp"
+#include "routes/routes.hpp"
+
+namespace armd::app {
+
+using boost::asio::awaitable;
+
+namespace {
+
+api::ServerConfig server_config(const ServeOptions& o) {
+    api::ServerConfig config;
+    config.address = o.address;
+    config.port = o.port;
+    config.web_root = o.web_root;
+    config.public_reads = o.public_reads;
+    config.allowed_origins = o.allowed_origins;
+    return config;
+}
+
+// The firmware counts board time, which a simulator runs time_factor times faster than the
+// host's heartbeat: the watchdog is stretched by the same factor so heartbeats still arrive in
+// time. The report period stays fine-grained: jobs judge a move finished from the reports, and
+// at 200 ms the simulator's grasps failed.
+device::DeviceOptions device_options(const AppConfig& c, const std::string& url, double time_factor) {
+    device::DeviceOptions options;
+    options.url = url;
+    options.settings = device::board_settings_from_arm(c.arm);
+    const double factor = std::max(1.0, time_factor);
+    options.settings.watchdog_ms = static_cast<int>(std::min(60000.0, options.settings.watchdog_ms * factor * 2));
+    options.settings.report_ms = 40;
+    return options;
+}
+
+Result<std::string> token(const ServeOptions& o) {
+    if (o.token_file.has_parent_path()) std::filesystem::create_directories(o.token_file.parent_path());
+    return api::load_or_create_token(o.token_file, [](std::string_view created) {
+        std::cout << "api token: " << created << std::endl;
+    });
+}
+
+Result<store::Store> open_store(const std::filesystem::path& db) {
+    if (db.has_parent_path()) std::filesystem::create_directories(db.parent_path());
+    auto store = store::Store::open(db.string());
+    if (!store) return make_error(store.error().code, db.string() + ": " + store.error().message);
+    auto interrupted = store->mark_running_jobs_interrupted();
+    if (!interrupted) return interrupted.error();
+    if (*interrupted > 0) log::warn("store.interrupted_jobs", {{"count", static_cast<long long>(*interrupted)}});
+    return store;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io, const ServeOptions& options) {
+    auto config = load_app_config(options.config);
+    if (!config) return config.error();
+    auto store = open_store(options.db);
+    if (!store) return store.error();
+    auto api_token = token(options);
+    if (!api_token) return api_token.error();
+    auto app = std::unique_ptr<Appliance>(new Appliance(io, options, std::move(*config), std::move(*store), *api_token));
+    if (options.sim) {
+        auto scenario = sim::load_scenario(options.scenario);
+        if (!scenario) return scenario.error();
+        app->scenario_ = *scenario;
+        app->domain_.layout = layout_from_scenario(*scenario);
+    }
+    return app;
+}
+
+Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
+                     std::string token)
+    : io_(io), options_(options), config_(std::move(config)), store_(std::move(store)) {
+    domain_.executor = io.get_executor();
+    domain_.arm = config_.arm;
+    domain_.motion = config_.motion;
+    domain_.sensor = config_.sensor;
+    domain_.store = &store_;
+    domain_.layout = layout_from_poses(config_);
+    domain_.connect = [this](std::string url) { return connect(std::move(url)); };
+    domain_.disconnect = [this] { return disconnect(); };
+    make_link(options.device_url.value_or(""));
+    manual_ = std::make_unique<routes::ManualMotion>(domain_);
+    domain_.manual = manual_.get();
+    server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
+    topics_ = std::make_unique<routes::Topics>(*server_, domain_);
+    metrics_ = std::make_unique<routes::MetricsFeed>(server_->metrics(), domain_);
+}
+
+Appliance::~Appliance() = default;
+
+void Appliance::make_link(const std::string& url) {
+    devices_.push_back(std::make_unique<device::Device>(io_.get_executor(), device_options(config_, url, options_.time_factor),
+                                                        config_.arm, config_.sensor));
+    services_.push_back(std::make_unique<sorting::SortingService>(io_.get_executor(), *devices_.back(), store_,
+                                                                  config_.motion, config_.sensor, config_.sorting,
+                                                                  options_.config));
+    domain_.device = devices_.back().get();
+    domain_.sorting = services_.back().get();
+    domain_.device_url = url;
+    domain_.device_started = false;
+}
+
+Status Appliance::start() {
+    if (scenario_) {
+        sim::SimOptions sim_options;
+        sim_options.time_factor = options_.time_factor;
+        sim_ = std::make_unique<sim::SimHost>(config_.arm, config_.sensor, *scenario_, sim_options);
+        domain_.sim_truth = [this] { return sim_->truth(); };
+        domain_.device_url = sim_->pty_path();
+        devices_.clear();
+        services_.clear();
+        make_link(sim_->pty_path());
+        log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
+    }
+    routes::add_routes(*server_, domain_);
+    topics_->bind();
+    metrics_->bind();
+    if (!domain_.device_url.empty()) {
+        domain_.device->start();
+        domain_.device_started = true;
+    }
+    if (auto started = server_->start(); !started) return started;
+    log::info("serve.listening", {{"address", options_.address}, {"port", static_cast<int>(server_->port())}});
+    return Ok{};
+}
+
+awaitable<Status> Appliance::connect(std::string url) {
+    if (domain_.sorting->busy()) co_return make_error("job_running", "a job is running; stop it before reconnecting");
+    manual_->abort(make_error("link_down", "the link is being replaced"));
+    if (url == domain_.device_url && !domain_.device_started) {
+        domain_.device->start();
+        domain_.device_started = true;
+        co_return Ok{};
+    }
+    domain_.device->stop();
+    make_link(url);
+    topics_->bind();
+    metrics_->bind();
+    domain_.device->start();
+    domain_.device_started = true;
+    log::info("device.connect", {{"url", url}});
+    co_return Ok{};
+}
+
+Status Appliance::disconnect() {
+    if (domain_.sorting->busy()) return make_error("job_running", "a job is running; stop it before disconnecting");
+    manual_->abort(make_error("link_down", "disconnected by the operator"));
+    domain_.device->stop();
+    domain_.device_started = false;
+    log::info("device.disconnect", {{"url", domain_.device_url}});
+    return Ok{};
+}
+
+}  // namespace armd::app

@@ -1,0 +1,58 @@
+#pragma once
+// The running appliance: config, store, simulator (with --sim), device, sorting service, the
+// manual motion, the HTTP/WS server and the routes, wired together on one io_context.
+#include <boost/asio/awaitable.hpp>
+#include <boost/asio/io_context.hpp>
+#include <memory>
+#include <vector>
+
+#include "api/server.hpp"
+#include "app/app_config.hpp"
+#include "app/serve_options.hpp"
+#include "routes/domain.hpp"
+#include "routes/manual_motion.hpp"
+#include "routes/metrics_feed.hpp"
+#include "routes/topics.hpp"
+#include "sim/sim_host.hpp"
+
+namespace armd::app {
+
+class Appliance {
+public:
+    // Loads and checks everything that can be refused before anything starts: config, scenario,
+    // database (running jobs become interrupted), token (printed once when created).
+    static Result<std::unique_ptr<Appliance>> create(boost::asio::io_context& io, const ServeOptions& options);
+    ~Appliance();
+
+    // Starts the simulator and the device (when there is one to connect to), then listens.
+    Status start();
+    std::uint16_t port() const { return server_->port(); }
+    // Stops a running job (recorded as stopped; aborted if it does not stop in time), holds the
+    // arm, closes the WebSockets and the link.
+    boost::asio::awaitable<void> shutdown();
+
+private:
+    Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
+              std::string token);
+    void make_link(const std::string& url);
+    boost::asio::awaitable<Status> connect(std::string url);
+    Status disconnect();
+
+    boost::asio::io_context& io_;
+    ServeOptions options_;
+    AppConfig config_;
+    std::optional<sim::Scenario> scenario_;
+    std::unique_ptr<sim::SimHost> sim_;
+    store::Store store_;
+    // Devices and services replaced by a connect to another URL: a request still awaiting one
+    // holds a reference, so they are kept until the appliance ends.
+    std::vector<std::unique_ptr<device::Device>> devices_;
+    std::vector<std::unique_ptr<sorting::SortingService>> services_;
+    routes::Domain domain_;
+    std::unique_ptr<routes::ManualMotion> manual_;
+    std::unique_ptr<api::Server> server_;
+    std::unique_ptr<routes::Topics> topics_;
+    std::unique_ptr<routes::MetricsFeed> metrics_;
+};
+
+}  // namespace armd::app

@@ -1,0 +1,64 @@
+// armd serve: the appliance's program.
+#include <boost/asio/co_spawn.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <csignal>
+#include <iostream>
+
+#include "app/appliance.hpp"
+#include "app/serve_options.hpp"
+#include "app/subcommands.hpp"
+#include "common/log.hpp"
+
+namespace armd::app {
+
+namespace {
+
+int refuse(const Error& error, bool usage) {
+    std::cerr << "armd serve: " << error.message << '\n';
+    if (usage) std::cerr << '\n' << kServeUsage;
+    return 2;
+}
+
+// Runs until a signal has shut the appliance down; a second signal while shutting down ends the
+// process at once, for an operator whose arm hangs.
+int serve(const ServeOptions& options) {
+    boost::asio::io_context io;
+    auto app = Appliance::create(io, options);
+    if (!app) return refuse(app.error(), false);
+    if (auto started = (*app)->start(); !started) return refuse(started.error(), false);
+    boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+    signals.async_wait([&](boost::system::error_code ec, int signal) {
+        if (ec) return;
+        log::info("serve.signal", {{"signal", signal}});
+        signals.async_wait([&](boost::system::error_code again, int) {
+            if (!again) io.stop();
+        });
+        boost::asio::co_spawn(io, (*app)->shutdown(), [&](std::exception_ptr error) {
+            if (error) log::error("shutdown.failed");
+            signals.cancel();
+            io.stop();
+        });
+    });
+    io.run();
+    return 0;
+}
+
+}  // namespace
+
+int run_serve(Args args) {
+    auto options = parse_serve_options(args);
+    if (!options) return refuse(options.error(), true);
+    if (options->help) {
+        std::cout << kServeUsage;
+        return 0;
+    }
+    log::set_level(options->log_level);
+    try {
+        return serve(*options);
+    } catch (const std::exception& refused) {
+        std::cerr << "armd serve: " << refused.what() << '\n';
+        return 1;
+    }
+}
+
+}  // namespace armd::app

@@ -1,0 +1,119 @@
+#include "app/serve_options.hpp"
+
+#include <charconv>
+#include <cstdlib>
+#include <functional>
+#include <map>
+
+#include "app/cli_args.hpp"
+
+namespace armd::app {
+
+const char* const kServeUsage =
+    "usage: armd serve [options]\n"
+    "  --listen HOST:PORT     where to serve HTTP (default 127.0.0.1:8080)\n"
+    "  --device URL           the board: serial port, pty or tcp://host:port\n"
+    "  --sim                  start the simulated arm in-process and connect to it\n"
+    "  --scenario FILE        the simulator's scenario (default config/scenarios/default.json)\n"
+    "  --time-factor N        simulated seconds per wall second (default 1)\n"
+    "  --db PATH              the history database (default $XDG_STATE_HOME/armd/armd.db or ./armd.db)\n"
+    "  --web-root DIR         the page's files (default the repository's web/dist when built)\n"
+    "  --config FILE          the arm config (default config/al5d.json)\n"
+    "  --token-file PATH      the API token (default <db>.token; created 0600 on first start)\n"
+    "  --public-reads         reads need no token\n"
+    "  --allow-origin ORIGIN  another Origin allowed to send commands (repeatable)\n"
+    "  --log-level LEVEL      debug, info, warn or error (default info)\n";
+
+namespace {
+
+using Setter = std::function<Status(ServeOptions&, std::string_view)>;
+
+Status listen(ServeOptions& o, std::string_view value) {
+    const auto colon = value.rfind(':');
+    if (colon == std::string_view::npos || colon == 0) return make_error("usage", "--listen: expected HOST:PORT");
+    const auto port_text = value.substr(colon + 1);
+    unsigned port = 0;
+    const auto [end, ec] = std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
+    if (ec != std::errc{} || end != port_text.data() + port_text.size() || port > 65535)
+        return make_error("usage", "--listen: '" + std::string(port_text) + "' is not a port");
+    o.address = std::string(value.substr(0, colon));
+    o.port = static_cast<std::uint16_t>(port);
+    return Ok{};
+}
+
+Status time_factor(ServeOptions& o, std::string_view value) {
+    const auto factor = parse_number(value, "--time-factor");
+    if (!factor) return factor.error();
+    if (*factor <= 0 || *factor > 1000) return make_error("usage", "--time-factor must be in (0, 1000]");
+    o.time_factor = *factor;
+    return Ok{};
+}
+
+Status log_level(ServeOptions& o, std::string_view value) {
+    static const std::map<std::string_view, log::Level> kLevels = {
+        {"debug", log::Level::debug}, {"info", log::Level::info}, {"warn", log::Level::warn}, {"error", log::Level::error}};
+    const auto it = kLevels.find(value);
+    if (it == kLevels.end()) return make_error("usage", "--log-level must be debug, info, warn or error");
+    o.log_level = it->second;
+    return Ok{};
+}
+
+Setter path(std::filesystem::path ServeOptions::*member) {
+    return [member](ServeOptions& o, std::string_view v) {
+        o.*member = std::filesystem::path(v);
+        return Status(Ok{});
+    };
+}
+
+const std::map<std::string_view, Setter>& valued() {
+    static const std::map<std::string_view, Setter> kValued = {
+        {"--listen", listen},
+        {"--device", [](ServeOptions& o, std::string_view v) { o.device_url = std::string(v); return Status(Ok{}); }},
+        {"--scenario", path(&ServeOptions::scenario)},
+        {"--time-factor", time_factor},
+        {"--db", path(&ServeOptions::db)},
+        {"--web-root", path(&ServeOptions::web_root)},
+        {"--config", path(&ServeOptions::config)},
+        {"--token-file", path(&ServeOptions::token_file)},
+        {"--allow-origin", [](ServeOptions& o, std::string_view v) { o.allowed_origins.emplace_back(v); return Status(Ok{}); }},
+        {"--log-level", log_level},
+    };
+    return kValued;
+}
+
+std::filesystem::path default_db() {
+    if (const char* state = std::getenv("XDG_STATE_HOME"); state && *state)
+        return std::filesystem::path(state) / "armd" / "armd.db";
+    return "armd.db";
+}
+
+void fill_defaults(ServeOptions& o) {
+    if (o.db.empty()) o.db = default_db();
+    if (o.token_file.empty()) o.token_file = o.db.string() + ".token";
+    if (o.config.empty()) o.config = ARMD_DEFAULT_CONFIG;
+    if (o.scenario.empty()) o.scenario = ARMD_DEFAULT_SCENARIO;
+    if (o.web_root.empty() && std::filesystem::is_directory(ARMD_DEFAULT_WEB_ROOT)) o.web_root = ARMD_DEFAULT_WEB_ROOT;
+}
+
+}  // namespace
+
+Result<ServeOptions> parse_serve_options(Args args) {
+    ServeOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view flag = args[i];
+        if (flag == "--help" || flag == "-h") options.help = true;
+        else if (flag == "--sim") options.sim = true;
+        else if (flag == "--public-reads") options.public_reads = true;
+        else if (const auto it = valued().find(flag); it != valued().end()) {
+            if (i + 1 >= args.size()) return make_error("usage", std::string(flag) + " needs a value");
+            if (auto set = it->second(options, args[++i]); !set) return set.error();
+        } else {
+            return make_error("usage", "unknown option " + std::string(flag));
+        }
+    }
+    if (options.sim && options.device_url) return make_error("usage", "give --sim or --device, not both");
+    fill_defaults(options);
+    return options;
+}
+
+}  // namespace armd::app

@@ -1,0 +1,36 @@
+#pragma once
+// `armd serve`'s command line.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/subcommands.hpp"
+#include "common/log.hpp"
+#include "common/result.hpp"
+
+namespace armd::app {
+
+struct ServeOptions {
+    std::string address = "127.0.0.1";
+    std::uint16_t port = 8080;
+    std::optional<std::string> device_url;
+    bool sim = false;
+    std::filesystem::path scenario;  // the simulator's; empty: the shipped default
+    double time_factor = 1.0;
+    std::filesystem::path db;
+    std::filesystem::path web_root;  // empty: no static files
+    std::filesystem::path config;
+    std::filesystem::path token_file;
+    bool public_reads = false;
+    std::vector<std::string> allowed_origins;
+    log::Level log_level = log::Level::info;
+    bool help = false;
+};
+
+extern const char* const kServeUsage;
+
+// Error code "usage" with a message naming the flag.
+Result<ServeOptions> parse_serve_options(Args args);
+
+}  // namespace armd::app

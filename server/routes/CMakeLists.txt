@@ -1,0 +1,32 @@
+# The domain routes and WebSocket topics of docs/rest.md: HTTP/WS translated to calls on the
+# device, motion, sorting and store (docs/server.md).
+find_package(Boost 1.81 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(armd_routes STATIC
+    arm_routes.cpp
+    body.cpp
+    connection_routes.cpp
+    continuous_jog.cpp
+    domain_json.cpp
+    estop_routes.cpp
+    history_query.cpp
+    history_routes.cpp
+    http_errors.cpp
+    job_routes.cpp
+    jog_routes.cpp
+    manual_motion.cpp
+    metrics_feed.cpp
+    move_routes.cpp
+    pose_routes.cpp
+    routes.cpp
+    sim_routes.cpp
+    status_routes.cpp
+    time_text.cpp
+    topics.cpp)
+target_link_libraries(armd_routes
+    PUBLIC armd_api armd_sorting armd_device armd_motion armd_store armd_sensor armd_arm
+           armd_common armd_log Boost::headers nlohmann_json::nlohmann_json)
+armd_warnings(armd_routes)
+# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
+target_compile_options(armd_routes PRIVATE -Wno-mismatched-new-delete)

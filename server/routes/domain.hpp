@@ -1,0 +1,48 @@
+#pragma once
+// What the routes translate to: the domain objects of one running appliance. The app owns them
+// and fills this in; the device and the sorting service are replaced when the operator connects
+// to another URL, so routes read them through this struct on every request, never keep them.
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/awaitable.hpp>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "arm/arm_config.hpp"
+#include "common/result.hpp"
+#include "device/device.hpp"
+#include "motion/motion_model.hpp"
+#include "sensor/sensor_config.hpp"
+// sorting_service.hpp names JobSignal without including it (reported to its owner).
+#include "sorting/job_signal.hpp"
+#include "sorting/sorting_service.hpp"
+#include "store/store.hpp"
+
+namespace armd::routes {
+
+class ManualMotion;
+
+struct Domain {
+    boost::asio::any_io_executor executor;
+    arm::ArmConfig arm;
+    motion::MotionModel motion;
+    sensor::SensorModel sensor;
+    store::Store* store = nullptr;
+    device::Device* device = nullptr;
+    sorting::SortingService* sorting = nullptr;
+    ManualMotion* manual = nullptr;
+    std::string device_url;  // what the device connects to (or last connected to)
+    bool device_started = false;
+    // The table as the page draws it: sorting area, bins, placement areas.
+    nlohmann::json layout = nlohmann::json::object();
+    // The simulator's ground truth; empty unless the app runs the simulator.
+    std::function<nlohmann::json()> sim_truth;
+    // Point the device at `url` (stops the old link first) or just stop the link. Error code
+    // "job_running" while a job runs.
+    std::function<boost::asio::awaitable<Status>(std::string url)> connect;
+    std::function<Status()> disconnect;
+};
+
+}  // namespace armd::routes

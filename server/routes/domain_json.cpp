@@ -1,0 +1,163 @@
+#include "routes/domain_json.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "arm/kinematics.hpp"
+#include "routes/time_text.hpp"
+
+namespace armd::routes {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Joint angles read back from pulses carry float noise the page would print.
+double rounded(double value, double step) { return std::round(value / step) * step; }
+
+json optional_number(const std::optional<double>& value, double scale, double step) {
+    return value ? json(rounded(*value * scale, step)) : json(nullptr);
+}
+
+std::optional<arm::JointVector> known_joints(const device::DeviceState& state) {
+    arm::JointVector q;
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        const auto& angle = state.joint_rad[static_cast<std::size_t>(i)];
+        if (!angle) return std::nullopt;
+        q[i] = *angle;
+    }
+    return q;
+}
+
+}  // namespace
+
+json link_json(const device::DeviceState& state, const std::string& url) {
+    json link = {{"state", device::to_string(state.link)}, {"url", url}, {"message", state.reason}};
+    if (state.banner) {
+        link["firmware"] = {{"version", state.banner->firmware_version}, {"protocol", state.banner->protocol},
+                            {"reset_cause", state.banner->reset_cause}};
+    }
+    return link;
+}
+
+json device_json(const device::DeviceState& state) {
+    const auto& c = state.counters;
+    json device = {{"state", device::to_string(state.firmware)},
+                   {"estop", state.firmware == device::FirmwareState::estop},
+                   {"alarm", state.firmware == device::FirmwareState::alarm},
+                   {"moving", state.any_moving()},
+                   {"board_time_ms", state.board_time_ms},
+                   {"counters",
+                    {{"bad_crc", c.bad_crc}, {"timeouts", c.timeouts}, {"firmware_errors", c.firmware_errors},
+                     {"resets", c.resets}, {"disconnects", c.disconnects}, {"ir_samples", c.ir_samples}}}};
+    if (state.last_alarm) device["last_alarm"] = {{"code", state.last_alarm->code}, {"text", state.last_alarm->text}};
+    return device;
+}
+
+json joints_json(const arm::ArmConfig& arm, const device::DeviceState& state) {
+    json joints = json::array();
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        const auto& joint = arm.joints[static_cast<std::size_t>(i)];
+        const auto channel = static_cast<std::size_t>(joint.channel);
+        joints.push_back({{"name", joint.name},
+                          {"angle_deg", optional_number(state.joint_rad[static_cast<std::size_t>(i)], 1 / kDeg, 0.01)},
+                          {"pulse_us", state.pulses_us[channel]},
+                          {"min_deg", rounded(joint.limits.min_rad / kDeg, 0.01)},
+                          {"max_deg", rounded(joint.limits.max_rad / kDeg, 0.01)},
+                          {"moving", state.moving[channel]}});
+    }
+    return joints;
+}
+
+json gripper_json(const arm::ArmConfig& arm, const device::DeviceState& state) {
+    const auto& cal = arm.gripper.calibration;
+    const auto channel = static_cast<std::size_t>(arm.gripper.channel);
+    return {{"opening_mm", optional_number(state.gripper_width_m, 1000, 0.01)},
+            {"pulse_us", state.pulses_us[channel]},
+            {"min_mm", cal.closed_width_m * 1000},
+            {"max_mm", cal.open_width_m * 1000},
+            {"moving", state.moving[channel]}};
+}
+
+json pose_json(const arm::ArmConfig& arm, const device::DeviceState& state) {
+    const auto q = known_joints(state);
+    if (!q) return nullptr;
+    const arm::Pose pose = arm::grip_pose(arm.geometry, *q);
+    return {{"x_mm", rounded(pose.position_m.x() * 1000, 0.01)},
+            {"y_mm", rounded(pose.position_m.y() * 1000, 0.01)},
+            {"z_mm", rounded(pose.position_m.z() * 1000, 0.01)},
+            {"pitch_deg", rounded(pose.pitch_rad / kDeg, 0.01)},
+            {"roll_deg", rounded(pose.roll_rad / kDeg, 0.01)}};
+}
+
+json arm_json(const arm::ArmConfig& arm, const device::DeviceState& state) {
+    return {{"joints", joints_json(arm, state)}, {"gripper", gripper_json(arm, state)}, {"pose", pose_json(arm, state)}};
+}
+
+json ir_json(const device::IrSample& sample) {
+    return {{"raw", sample.raw},
+            {"volts", rounded(sample.volts, 0.0001)},
+            {"distance_mm", rounded(sample.distance.distance_m * 1000, 0.1)},
+            {"t_ms", sample.board_time_ms},
+            {"ambiguous", sample.distance.range != sensor::Range::in_range}};
+}
+
+json latest_ir_json(const device::DeviceState& state) {
+    const auto latest = state.ir.latest(1);
+    return latest.empty() ? json(nullptr) : ir_json(latest.front());
+}
+
+json counts_json(const store::JobCounts& counts) {
+    return {{"short", counts.short_placed},
+            {"tall", counts.tall_placed},
+            {"flagged", counts.flagged},
+            {"dropped", counts.dropped},
+            {"sorted", counts.short_placed + counts.tall_placed}};
+}
+
+json job_json(const sorting::JobSnapshot& job) {
+    return {{"id", job.id},
+            {"mode", sorting::to_int(job.params.mode)},
+            {"status", sorting::to_string(job.state)},
+            {"step", sorting::to_string(job.phase)},
+            {"message", job.message},
+            {"count", job.params.count ? json(*job.params.count) : json(nullptr)},
+            {"until_empty_s", job.params.until_empty_s ? json(*job.params.until_empty_s) : json(nullptr)},
+            {"counts", counts_json(job.counts)},
+            {"started_at", iso_text(job.started_at)},
+            {"ended_at", job.ended_at ? json(iso_text(*job.ended_at)) : json(nullptr)}};
+}
+
+json stored_job_json(const store::Job& job) {
+    json parameters = json::parse(job.parameters_json, nullptr, false);
+    if (parameters.is_discarded()) parameters = json::object();
+    return {{"id", job.id},
+            {"mode", job.mode},
+            {"status", store::to_string(job.status)},
+            {"message", job.message},
+            {"count", parameters.value("count", json(nullptr))},
+            {"until_empty_s", parameters.value("until_empty_s", json(nullptr))},
+            {"parameters", parameters},
+            {"counts", counts_json(job.counts)},
+            {"started_at", iso_text(job.started_at)},
+            {"ended_at", job.ended_at ? json(iso_text(*job.ended_at)) : json(nullptr)}};
+}
+
+json object_json(const store::SortedObject& o) {
+    return {{"id", o.id},
+            {"job_id", o.job_id},
+            {"time", iso_text(o.time)},
+            {"mode", o.mode},
+            {"class", store::to_string(o.height_class)},
+            {"height_mm", rounded(o.height_m * 1000, 0.01)},
+            {"distance_mm", rounded(o.distance_m * 1000, 0.01)},
+            {"confidence", o.confidence},
+            {"destination", o.destination},
+            {"cycle_ms", std::round(o.cycle_time_s * 1000)},
+            {"outcome", store::to_string(o.outcome)},
+            {"raw_samples", o.raw_samples}};
+}
+
+}  // namespace armd::routes

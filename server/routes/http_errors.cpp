@@ -1,0 +1,43 @@
+#include "routes/http_errors.hpp"
+
+#include <array>
+#include <utility>
+
+namespace armd::routes {
+namespace {
+
+constexpr std::array<std::pair<std::string_view, unsigned>, 20> kStatuses = {{
+    {"job_running", 409},
+    {"no_job", 409},
+    {"invalid_transition", 409},
+    {"job_not_running", 409},
+    {"motion_running", 409},
+    {"not_found", 404},
+    {"unknown_job", 404},
+    {"unknown_pose", 404},
+    {"not_simulated", 404},
+    {"invalid_request", 400},
+    {"invalid_parameters", 400},
+    {"invalid_filter", 400},
+    {"invalid_json", 400},
+    {"timeout", 503},
+    {"config_unwritable", 500},
+    {"config_unreadable", 500},
+    {"config_syntax", 500},
+    {"db_error", 500},
+    {"export_cancelled", 500},
+    {"schema_too_new", 500},
+}};
+
+}  // namespace
+
+unsigned status_for(std::string_view code) {
+    for (const auto& [name, status] : kStatuses) {
+        if (name == code) return status;
+    }
+    return 422;
+}
+
+api::Response domain_error(const Error& error) { return api::error_response(status_for(error.code), error); }
+
+}  // namespace armd::routes

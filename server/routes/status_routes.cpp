@@ -1,0 +1,66 @@
+// GET /api/status and GET /api/ports.
+#include "device/serial_ports.hpp"
+#include "routes/domain_json.hpp"
+#include "routes/route_groups.hpp"
+
+namespace armd::routes {
+
+using nlohmann::json;
+
+namespace {
+
+const json kStatusSchema = {
+    {"type", "object"},
+    {"properties",
+     {{"link", {{"type", "object"}}},
+      {"device", {{"type", "object"}}},
+      {"joints", {{"type", "array"}}},
+      {"gripper", {{"type", "object"}}},
+      {"pose", {{"type", {"object", "null"}}}},
+      {"ir", {{"type", {"object", "null"}}}},
+      {"job", {{"type", {"object", "null"}}}},
+      {"lease", {{"type", "object"}}}}}};
+
+json status_json(api::Server& server, const Domain& d) {
+    const auto& s = d.device->state();
+    const auto job = d.sorting->current_job();
+    return {{"link", link_json(s, d.device_url)},
+            {"device", device_json(s)},
+            {"joints", joints_json(d.arm, s)},
+            {"gripper", gripper_json(d.arm, s)},
+            {"pose", pose_json(d.arm, s)},
+            {"ir", latest_ir_json(s)},
+            {"job", job ? job_json(*job) : json(nullptr)},
+            {"lease", server.lease_state()}};
+}
+
+json ports_json() {
+    json ports = json::array();
+    for (const auto& port : device::list_ports()) {
+        ports.push_back({{"path", port.path},
+                         {"description", port.description},
+                         {"usb_vendor_id", port.usb_vendor_id ? json(*port.usb_vendor_id) : json(nullptr)},
+                         {"usb_product_id", port.usb_product_id ? json(*port.usb_product_id) : json(nullptr)},
+                         {"serial", port.serial_number},
+                         {"manufacturer", port.manufacturer},
+                         {"product", port.product}});
+    }
+    return ports;
+}
+
+}  // namespace
+
+void add_status_routes(api::Server& server, Domain& d) {
+    server.router().add("GET", "/api/status",
+                        {.summary = "Link, device, joints, gripper, grip pose, latest IR reading, job, lease",
+                         .access = api::Access::public_read, .response_schema = kStatusSchema},
+                        api::SyncHandler([&server, &d](api::RequestContext&) {
+                            return api::json_response(status_json(server, d));
+                        }));
+    server.router().add("GET", "/api/ports",
+                        {.summary = "Serial ports the host sees", .access = api::Access::public_read,
+                         .response_schema = {{"type", "array"}}},
+                        api::SyncHandler([](api::RequestContext&) { return api::json_response(ports_json()); }));
+}
+
+}  // namespace armd::routes

@@ -1,0 +1,32 @@
+#pragma once
+// The WebSocket topics of docs/rest.md fed from the domain's events: `ir` (each sample),
+// `joints` (when a pulse or moving flag changes), `link` (state changes), `job` (every
+// transition), `object` (each sorted object); `lease` is the server's own. Also the
+// `jog_keepalive` message. bind() again after the app replaces the device or the service.
+#include <optional>
+#include <nlohmann/json.hpp>
+
+#include "api/server.hpp"
+#include "routes/domain.hpp"
+
+namespace armd::routes {
+
+class Topics {
+public:
+    Topics(api::Server& server, Domain& domain);
+    void bind();
+
+private:
+    void on_device(const device::DeviceState& state, const device::DeviceEvent& event);
+    void keepalive(api::WsContext& ws, const nlohmann::json& message);
+
+    api::Server& server_;
+    Domain& d_;
+    device::Subscription device_;
+    device::Subscription jobs_;
+    device::Subscription objects_;
+    nlohmann::json last_joints_;
+    std::optional<device::LinkState> last_link_;
+};
+
+}  // namespace armd::routes

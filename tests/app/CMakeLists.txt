@@ -1,0 +1,18 @@
+# `armd serve --sim` as a child process, driven over real sockets (docs/server.md).
+find_package(Boost 1.81 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(armd_app_tests
+    client.cpp
+    serve_process.cpp
+    routes_test.cpp
+    auth_test.cpp
+    motion_test.cpp
+    job_test.cpp)
+target_link_libraries(armd_app_tests PRIVATE GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(armd_app_tests PRIVATE
+    ARMD_BINARY="$<TARGET_FILE:armd>"
+    ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(armd_app_tests armd)
+armd_warnings(armd_app_tests)
+gtest_discover_tests(armd_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)

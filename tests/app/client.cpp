@@ -1,0 +1,115 @@
+#include "client.hpp"
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/read.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/write.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+namespace armd::app::test {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+using asio::ip::tcp;
+
+nlohmann::json Reply::json() const { return nlohmann::json::parse(body, nullptr, false); }
+
+std::string Reply::code() const {
+    const auto j = json();
+    if (j.is_object() && j.contains("error") && j["error"].contains("code")) return j["error"]["code"];
+    return "";
+}
+
+Reply http(std::uint16_t port, const std::string& method, const std::string& target, const Headers& headers,
+           const std::string& body, const std::string& source) {
+    asio::io_context io;
+    beast::tcp_stream stream(io);
+    stream.expires_after(60s);
+    beast::error_code ec;
+    stream.socket().open(tcp::v4(), ec);
+    stream.socket().bind({asio::ip::make_address(source), 0}, ec);
+    stream.socket().connect({asio::ip::make_address("127.0.0.1"), port}, ec);
+    if (ec) return {};
+    beast::http::request<beast::http::string_body> request(beast::http::string_to_verb(method), target, 11);
+    request.set(beast::http::field::host, "127.0.0.1:" + std::to_string(port));
+    request.set(beast::http::field::connection, "close");
+    for (const auto& [name, value] : headers) request.set(name, value);
+    if (!body.empty()) request.set(beast::http::field::content_type, "application/json");
+    request.body() = body;
+    request.prepare_payload();
+    beast::http::write(stream, request, ec);
+    if (ec) return {};
+    beast::flat_buffer buffer;
+    beast::http::response_parser<beast::http::string_body> parser;
+    parser.body_limit(64 * 1024 * 1024);
+    beast::http::read(stream, buffer, parser, ec);
+    if (ec) return {};
+    const auto& response = parser.get();
+    return {static_cast<int>(response.result_int()), std::string(response[beast::http::field::content_type]),
+            response.body()};
+}
+
+struct WebSocket::Impl {
+    asio::io_context io;
+    beast::websocket::stream<beast::tcp_stream> ws{io};
+    beast::flat_buffer buffer;
+};
+
+WebSocket::WebSocket() : impl_(std::make_unique<Impl>()) {}
+WebSocket::~WebSocket() {
+    beast::error_code ec;
+    impl_->ws.next_layer().socket().close(ec);
+}
+
+bool WebSocket::connect(std::uint16_t port, const std::string& origin) {
+    beast::error_code ec;
+    auto& layer = impl_->ws.next_layer();
+    layer.expires_after(10s);
+    layer.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port), ec);
+    if (ec) return false;
+    impl_->ws.set_option(beast::websocket::stream_base::decorator(
+        [origin](beast::websocket::request_type& r) { r.set(beast::http::field::origin, origin); }));
+    impl_->ws.handshake("127.0.0.1:" + std::to_string(port), "/ws", ec);
+    layer.expires_never();
+    return !ec;
+}
+
+void WebSocket::send(const nlohmann::json& message) {
+    beast::error_code ec;
+    impl_->ws.text(true);
+    impl_->ws.write(asio::buffer(message.dump()), ec);
+}
+
+std::optional<nlohmann::json> WebSocket::read(std::chrono::milliseconds timeout) {
+    std::optional<nlohmann::json> out;
+    impl_->buffer.clear();
+    impl_->ws.async_read(impl_->buffer, [&](beast::error_code ec, std::size_t) {
+        if (!ec) out = nlohmann::json::parse(beast::buffers_to_string(impl_->buffer.data()), nullptr, false);
+    });
+    impl_->io.restart();
+    impl_->io.run_for(timeout);
+    if (!impl_->io.stopped()) {
+        beast::get_lowest_layer(impl_->ws).cancel();
+        impl_->io.restart();
+        impl_->io.run_for(1s);
+        return std::nullopt;
+    }
+    return out;
+}
+
+std::optional<nlohmann::json> WebSocket::read_topic(const std::string& topic, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        auto message = read(left);
+        if (!message) return std::nullopt;
+        if (message->value("topic", "") == topic || message->value("type", "") == topic) return message;
+    }
+    return std::nullopt;
+}
+
+}  // namespace armd::app::test

@@ -1,0 +1,108 @@
+// Jogs, moves and the gripper against the simulated arm.
+#include "fixture.hpp"
+
+namespace armd::app::test {
+namespace {
+
+using nlohmann::json;
+
+class Motion : public ServeSuite {
+protected:
+    double angle(int joint) {
+        return server().get("/api/status").json()["joints"][static_cast<std::size_t>(joint)]["angle_deg"].get<double>();
+    }
+};
+
+TEST_F(Motion, JogStepChangesStatus) {
+    home();
+    const double before = angle(0);
+    const auto reply = post("/api/jog", {{"joint", "base"}, {"step_deg", 10}});
+    ASSERT_EQ(reply.status, 200) << reply.body;
+    EXPECT_NEAR(angle(0), before + 10, 0.2);
+    ASSERT_EQ(post("/api/jog", {{"joint", "base"}, {"target_deg", -5}}).status, 200);
+    EXPECT_NEAR(angle(0), -5, 0.2);
+}
+
+TEST_F(Motion, JogBeyondALimitIsRefusedBeforeAnythingMoves) {
+    home();
+    const auto reply = post("/api/jog", {{"joint", "base"}, {"target_deg", 120}});
+    EXPECT_EQ(reply.status, 422);
+    EXPECT_EQ(reply.code(), "joint_limit");
+    EXPECT_NEAR(angle(0), 0, 0.2);
+}
+
+TEST_F(Motion, JogRequestsAreValidated) {
+    EXPECT_EQ(post("/api/jog", {{"step_deg", 1}}).status, 400);
+    EXPECT_EQ(post("/api/jog", {{"joint", "knee"}, {"step_deg", 1}}).status, 400);
+    home();
+    EXPECT_EQ(post("/api/jog", {{"joint", "base"}}).status, 400);
+    EXPECT_EQ(post("/api/jog", {{"joint", "base"}, {"step_deg", 1}, {"target_deg", 1}}).status, 400);
+    EXPECT_EQ(post("/api/jog", {{"joint", "gripper"}, {"target_mm", 50}}).code(), "width_out_of_range");
+}
+
+TEST_F(Motion, ContinuousJogStopsOnceKeepalivesStop) {
+    home();
+    WebSocket ws;
+    ASSERT_TRUE(ws.connect(server().port(), server().origin()));
+    ws.send({{"type", "auth"}, {"token", server().token()}});
+    ASSERT_TRUE(ws.read_topic("auth_ok"));
+    const auto start = post("/api/jog/continuous", {{"joint", "base"}, {"direction", 1}, {"speed_deg_s", 5}});
+    ASSERT_EQ(start.status, 200) << start.body;
+    // Keepalives over both paths keep it going while the base turns.
+    EXPECT_TRUE(eventually([&] {
+        ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
+        return post("/api/jog/keepalive").status == 200 && angle(0) > 2;
+    }, std::chrono::seconds(20)));
+    // Then silence (a keepalive probe would itself keep it going): the dead-man holds the arm
+    // well before the base reaches its limit, and the jog is over.
+    EXPECT_TRUE(eventually([&] { return !server().get("/api/status").json()["joints"][0]["moving"].get<bool>(); }));
+    EXPECT_EQ(post("/api/jog/keepalive").code(), "no_jog");
+    const double stopped = angle(0);
+    EXPECT_LT(stopped, 90);
+    EXPECT_NEAR(angle(0), stopped, 0.01);
+}
+
+TEST_F(Motion, MoveToAPoseAndBack) {
+    home();
+    const auto reply = post("/api/move/pose", {{"x_mm", 200}, {"y_mm", 0}, {"z_mm", 100}, {"pitch_deg", -90}});
+    ASSERT_EQ(reply.status, 200) << reply.body;
+    const auto pose = server().get("/api/status").json()["pose"];
+    EXPECT_NEAR(pose["x_mm"].get<double>(), 200, 1.5);
+    EXPECT_NEAR(pose["z_mm"].get<double>(), 100, 1.5);
+    EXPECT_NEAR(pose["pitch_deg"].get<double>(), -90, 0.5);
+}
+
+TEST_F(Motion, UnreachablePosesAreRefusedWithTheReason) {
+    home();
+    const auto far = post("/api/move/pose", {{"x_mm", 900}, {"y_mm", 0}, {"z_mm", 100}, {"pitch_deg", 0}});
+    EXPECT_EQ(far.status, 422);
+    EXPECT_EQ(far.code(), "out_of_reach");
+    const auto low = post("/api/move/pose", {{"x_mm", 200}, {"y_mm", 0}, {"z_mm", -50}, {"pitch_deg", -90}});
+    EXPECT_EQ(low.status, 422);
+    EXPECT_EQ(low.code(), "below_table");
+    EXPECT_EQ(post("/api/move/pose", {{"x_mm", 200}}).status, 400);
+    EXPECT_EQ(post("/api/move/joints", {{"angles_deg", {0, 200, 0, 0, 0}}}).code(), "joint_limit");
+}
+
+TEST_F(Motion, CartesianJogMovesTheGripPoint) {
+    ASSERT_EQ(post("/api/move/pose", {{"x_mm", 200}, {"y_mm", 0}, {"z_mm", 100}, {"pitch_deg", -90}}).status, 200);
+    const auto reply = post("/api/jog/cartesian", {{"dz_mm", 20}});
+    ASSERT_EQ(reply.status, 200) << reply.body;
+    EXPECT_NEAR(server().get("/api/status").json()["pose"]["z_mm"].get<double>(), 120, 1.5);
+    const auto far = post("/api/jog/cartesian", {{"dx_mm", 600}});
+    // The straight line fails at its first waypoint the arm cannot take, whichever reason that is.
+    EXPECT_EQ(far.status, 422);
+    EXPECT_TRUE(far.code() == "out_of_reach" || far.code() == "joint_limit") << far.body;
+}
+
+TEST_F(Motion, GripperOpensAndCloses) {
+    home();
+    ASSERT_EQ(post("/api/gripper", {{"action", "close"}}).status, 200);
+    EXPECT_NEAR(server().get("/api/status").json()["gripper"]["opening_mm"].get<double>(), 0, 0.5);
+    ASSERT_EQ(post("/api/gripper", {{"opening_mm", 20}}).status, 200);
+    EXPECT_NEAR(server().get("/api/status").json()["gripper"]["opening_mm"].get<double>(), 20, 0.5);
+    EXPECT_EQ(post("/api/gripper", {{"action", "wave"}}).status, 400);
+}
+
+}  // namespace
+}  // namespace armd::app::test
