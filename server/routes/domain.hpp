@@ -15,8 +15,6 @@
 #include "device/device.hpp"
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
-// sorting_service.hpp names JobSignal without including it (reported to its owner).
-#include "sorting/job_signal.hpp"
 #include "sorting/sorting_service.hpp"
 #include "store/store.hpp"
 

@@ -16,6 +16,7 @@
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/job.hpp"
+#include "sorting/job_signal.hpp"
 #include "sorting/observers.hpp"
 #include "sorting/sorting_config.hpp"
 #include "store/store.hpp"
