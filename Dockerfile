@@ -11,6 +11,9 @@ COPY scripts/deps scripts/packages.txt scripts/
 RUN scripts/deps && rm -rf /var/lib/apt/lists/*
 
 FROM deps AS build
+# Where the npm registry sits behind a TLS-inspecting proxy, its CA must be trusted:
+# scripts/test-container lends the host's bundle and names it here. Unset elsewhere.
+ARG NODE_EXTRA_CA_CERTS
 COPY . .
 # deps again for the page's npm packages, now that web/ is here.
 RUN scripts/deps && scripts/build && scripts/stage-runtime /opt/armd

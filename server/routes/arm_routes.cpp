@@ -72,23 +72,10 @@ json model_json(const Domain& d) {
             {"layout", d.layout}};
 }
 
-Result<arm::JointVector> angles(const json& body) {
-    const auto it = body.find("angles_deg");
-    if (it == body.end() || !it->is_array() || it->size() != arm::kJointCount)
-        return field_error("angles_deg", "must be an array of 5 angles in degrees");
-    arm::JointVector q;
-    for (int i = 0; i < arm::kJointCount; ++i) {
-        const auto& v = (*it)[static_cast<std::size_t>(i)];
-        if (!v.is_number()) return field_error("angles_deg", "must hold numbers only");
-        q[i] = v.get<double>() * kDeg;
-    }
-    return q;
-}
-
 api::Response statics(const Domain& d, api::RequestContext& ctx) {
     auto body = body_object(ctx);
     if (!body) return domain_error(body.error());
-    const auto q = angles(**body);
+    const auto q = joint_angles(**body);
     if (!q) return bad_request(q.error());
     Error error;
     const double payload_g = optional_number(**body, "payload_g", error).value_or(0);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
 
 namespace armd::routes {
 
@@ -72,6 +73,19 @@ Result<std::optional<std::int64_t>> query_integer(const api::RequestContext& ctx
     const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), value);
     if (ec != std::errc{} || end != text->data() + text->size()) return field_error(name, "must be an integer");
     return std::optional<std::int64_t>{value};
+}
+
+Result<arm::JointVector> joint_angles(const nlohmann::json& body) {
+    const auto it = body.find("angles_deg");
+    if (it == body.end() || !it->is_array() || it->size() != arm::kJointCount)
+        return field_error("angles_deg", "must be an array of 5 angles in degrees");
+    arm::JointVector q;
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        const auto& v = (*it)[static_cast<std::size_t>(i)];
+        if (!v.is_number()) return field_error("angles_deg", "must hold numbers only");
+        q[i] = v.get<double>() * (std::numbers::pi / 180.0);
+    }
+    return q;
 }
 
 }  // namespace armd::routes

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "api/request_context.hpp"
+#include "arm/joint.hpp"
 #include "api/response.hpp"
 #include "common/result.hpp"
 
@@ -23,6 +24,8 @@ Result<const nlohmann::json*> body_object(api::RequestContext& ctx);
 std::optional<double> optional_number(const nlohmann::json& body, std::string_view field, Error& error);
 Result<double> required_number(const nlohmann::json& body, std::string_view field);
 Result<std::string> required_string(const nlohmann::json& body, std::string_view field);
+// `angles_deg`: five joint angles in degrees, in chain order, returned in radians.
+Result<arm::JointVector> joint_angles(const nlohmann::json& body);
 
 // A query parameter; empty values count as absent (the page sends every filter, set or not).
 std::optional<std::string_view> query_value(const api::RequestContext& ctx, std::string_view name);

@@ -53,17 +53,12 @@ motion::ArmState reference_state(const Domain& d) {
 }
 
 Result<arm::JointVector> angles_field(const Domain& d, const json& body) {
-    const auto it = body.find("angles_deg");
-    if (it == body.end() || !it->is_array() || it->size() != arm::kJointCount)
-        return field_error("angles_deg", "must be an array of 5 angles in degrees");
-    arm::JointVector q;
+    auto q = joint_angles(body);
+    if (!q) return q;
     for (int i = 0; i < arm::kJointCount; ++i) {
-        const auto& v = (*it)[static_cast<std::size_t>(i)];
-        if (!v.is_number()) return field_error("angles_deg", "must hold numbers only");
-        q[i] = v.get<double>() * kDeg;
         const auto& joint = d.arm.joints[static_cast<std::size_t>(i)];
-        if (!joint.limits.contains(q[i]))
-            return make_error("joint_limit", joint.name + " " + std::to_string(v.get<double>()) +
+        if (!joint.limits.contains((*q)[i]))
+            return make_error("joint_limit", joint.name + " " + std::to_string((*q)[i] / kDeg) +
                                                  " deg is outside its limits");
     }
     return q;
