@@ -2,8 +2,7 @@
 // through playwright-core, for the page's browser tests. Nothing here is mocked.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
-import { mkdtemp, mkdir, readFile, rm } from 'node:fs/promises';
-import { existsSync } from 'node:fs';
+import { copyFile, mkdtemp, mkdir, readFile, rm } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join, resolve, dirname } from 'node:path';
@@ -27,7 +26,9 @@ export const config = {
   armd: () => required('ARMD_BIN'),
   webRoot: () => required('ARMD_WEB_ROOT', join(repoRoot, 'web', 'dist')),
   artifacts: () => required('ARMD_ARTIFACTS', join(repoRoot, 'build', 'default', 'artifacts', 'browser')),
-  timeFactor: () => Number(process.env.ARMD_TIME_FACTOR ?? 10),
+  // Real time by default: a mode 2 job of five objects takes ~20 s, and at --time-factor 10 or more
+  // the simulated grasp fails ("still on the sorting area after 2 picks") on a loaded machine.
+  timeFactor: () => Number(process.env.ARMD_TIME_FACTOR ?? 1),
 };
 
 function freePort() {
@@ -57,38 +58,33 @@ export async function until(what, check, deadlineMs = 15000, everyMs = 100) {
   throw new Error(`timed out after ${deadlineMs} ms waiting for ${what}${last instanceof Error ? `: ${last.message}` : ''}`);
 }
 
-const TOKEN_IN_OUTPUT = /\b(?:api[ _-]?)?token\b\W{0,3}([A-Za-z0-9_\-.~+/=]{16,})/i;
+// docs/server.md: the start that creates the token prints it once as `api token: <64 hex>` and
+// stores it in `<db>.token`; the printed line must agree with the file.
+const TOKEN_LINE = /^api token: ([0-9a-f]{64})$/m;
 
 // The one place that knows how armd hands out its API token: ARMD_TOKEN if the caller knows it,
-// else the token armd prints at first start, else the 0600 file it stores (looked for beside the
-// database and in the isolated HOME / XDG dirs the harness gives it).
+// else the line armd prints on the start that creates it, checked against the file it stores.
 async function readApiToken(server) {
   if (process.env.ARMD_TOKEN) return process.env.ARMD_TOKEN;
-  const printed = server.output().match(TOKEN_IN_OUTPUT) ?? server.output().match(/\b([0-9a-f]{64})\b/i);
-  if (printed) return printed[1];
-  const candidates = [
-    `${server.db}.token`, join(server.dir, 'token'), join(server.dir, 'api-token'), join(server.dir, 'api_token'),
-    join(server.dir, 'config', 'armd', 'token'), join(server.dir, 'state', 'armd', 'token'),
-    join(server.dir, 'home', '.config', 'armd', 'token'), join(server.dir, 'home', '.armd', 'token'),
-  ];
-  for (const file of candidates) {
-    if (existsSync(file)) {
-      const text = (await readFile(file, 'utf8')).trim();
-      if (text) return text;
-    }
-  }
-  return null;
+  const printed = server.output().match(TOKEN_LINE);
+  if (!printed) return null;
+  const stored = (await readFile(`${server.db}.token`, 'utf8')).trim();
+  if (stored !== printed[1]) throw new Error(`armd printed a token that differs from ${server.db}.token`);
+  return stored;
 }
 
 export async function startArmd() {
   const dir = await mkdtemp(join(tmpdir(), 'armd-browser-'));
-  await mkdir(join(dir, 'home'), { recursive: true });
   const port = await freePort();
   const db = join(dir, 'armd.db');
-  const args = ['serve', '--sim', '--listen', `127.0.0.1:${port}`, '--db', db, '--web-root', config.webRoot(), '--time-factor', String(config.timeFactor())];
+  // Teaching and the baseline calibration save into --config: the tests get their own copy so
+  // they never write into the repository's config.
+  const armConfig = join(dir, 'al5d.json');
+  await copyFile(join(repoRoot, 'config', 'al5d.json'), armConfig);
+  const args = ['serve', '--sim', '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
+    '--web-root', config.webRoot(), '--time-factor', String(config.timeFactor())];
   const child = spawn(config.armd(), args, {
     cwd: dir,
-    env: { ...process.env, HOME: join(dir, 'home'), XDG_CONFIG_HOME: join(dir, 'config'), XDG_STATE_HOME: join(dir, 'state') },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let output = '';

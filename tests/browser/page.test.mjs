@@ -61,7 +61,16 @@ before(async () => {
   await page.locator('#lease-take').click();
   await page.locator('#lease-badge', { hasText: 'you have control' }).waitFor();
   await until('the page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
-  await until('the page to show the joints', async () => (await page.locator('#joint-base .joint-angle').textContent()) !== '—');
+  // The servos are limp after power-up, so no joint has a position and a step jog would be refused
+  // (docs/server.md): the operator first moves the grip point to the start pose, with the wrist level.
+  const { json: poses } = await api(server, 'GET', '/api/poses');
+  const [x, y, z] = poses.poses.start.grip_mm;
+  await page.locator('#pose-x').fill(String(x));
+  await page.locator('#pose-y').fill(String(y));
+  await page.locator('#pose-z').fill(String(z));
+  await page.locator('#pose-pitch').fill('0');
+  await page.locator('#pose-move').click();
+  await until('the page to show the joints', async () => (await page.locator('#joint-base .joint-angle').textContent()) !== '—', 30000);
 });
 
 after(async () => {

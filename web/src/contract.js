@@ -118,6 +118,15 @@ export function readLease(raw) {
   };
 }
 
+// POST /api/lease: rest.md names `{lease_id, expires_in_ms}`; the server nests the expiry in the
+// lease's `state` beside the id.
+export function readLeaseGrant(raw) {
+  return {
+    lease_id: text(raw, 'lease_id'),
+    expires_in_ms: num(raw, 'expires_in_ms', 'state.expires_in_ms'),
+  };
+}
+
 export function readStatus(raw) {
   return {
     link: readLink(raw?.link),
@@ -222,8 +231,16 @@ export function readStats(raw) {
     to_mm: num(bin, 'to_mm', 'max_mm', 'hi_mm', 'end_mm'),
     count: num(bin, 'count', 'n') ?? 0,
   }));
+  // Counts per class come from `classes[]`; the server's `counts` mixes classes with outcomes
+  // (placed, dropped, flagged), so only its total is taken from there.
+  const classes = Array.isArray(raw?.classes) ? raw.classes : [];
+  const counts = classes.length
+    ? Object.fromEntries(classes.map((entry) => [text(entry, 'class', 'name') ?? '—', num(entry, 'count') ?? 0]))
+    : raw?.counts && typeof raw.counts === 'object' ? { ...raw.counts } : {};
+  const total = num(raw, 'counts.total', 'total');
+  if (classes.length && total !== null) counts.total = total;
   return {
-    counts: raw?.counts && typeof raw.counts === 'object' ? raw.counts : {},
+    counts,
     histogram,
     mean_mm: num(raw, 'mean_mm'),
     stddev_mm: num(raw, 'stddev_mm'),

@@ -3,6 +3,7 @@
 import * as api from './api-client.js';
 import * as store from './store.js';
 import { showError } from './notices.js';
+import { readLeaseGrant } from './contract.js';
 
 const KEY = 'armd.lease';
 let renewTimer = null;
@@ -19,7 +20,7 @@ function adopt(id, expiresInMs) {
 
 async function renew() {
   try {
-    const answer = await api.post('/api/lease');
+    const answer = readLeaseGrant(await api.post('/api/lease'));
     adopt(answer.lease_id, answer.expires_in_ms);
   } catch (error) {
     if (error.status !== 0) {
@@ -33,7 +34,7 @@ async function renew() {
 
 export async function takeLease() {
   try {
-    const answer = await api.post('/api/lease');
+    const answer = readLeaseGrant(await api.post('/api/lease'));
     adopt(answer.lease_id, answer.expires_in_ms);
   } catch (error) {
     showError('Take control', error);
