@@ -19,7 +19,7 @@ struct Limits {
     // A keep-alive connection with no request in flight is closed after this.
     milliseconds idle_timeout{60'000};
     milliseconds write_timeout{10'000};
-    std::size_t max_connections = 64;  // HTTP and WebSocket together; beyond: 503
+    std::size_t max_connections = 256;  // HTTP and WebSocket together (a few hundred viewers); beyond: 503
     std::size_t ws_max_message_bytes = 16 * 1024;
     milliseconds ws_auth_timeout{5'000};  // the first WS message must authenticate within this
     std::size_t ws_event_queue = 256;     // queued event frames per client before it is dropped

@@ -1,0 +1,139 @@
+// bench_server: armd serve --sim on a free loopback port, measured against the goals of issue 6:
+// /api/status throughput vs nginx on a same-sized file (wrk), IR delivery latency and the
+// server's CPU share with 100 WebSocket clients, the jog command path, resident memory.
+// Every phase has a fixed duration; armd and nginx are stopped before it returns.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include "armd_process.hpp"
+#include "http_rate.hpp"
+#include "jog_latency.hpp"
+#include "ws_clients.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Options {
+    std::string armd = ARMD_BINARY;
+    int wrk_seconds = 10;
+    int ws_clients = 100;
+    int ws_seconds = 15;
+    int jogs = 200;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string flag = argv[i];
+        const std::string value = argv[i + 1];
+        if (flag == "--armd") o.armd = value;
+        else if (flag == "--wrk-seconds") o.wrk_seconds = std::stoi(value);
+        else if (flag == "--ws-clients") o.ws_clients = std::stoi(value);
+        else if (flag == "--ws-seconds") o.ws_seconds = std::stoi(value);
+        else if (flag == "--jogs") o.jogs = std::stoi(value);
+        else throw std::invalid_argument("unknown flag " + flag);
+    }
+    return o;
+}
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+// A figure without a goal is context for the others: its verdict column stays empty.
+void row(const char* figure, const std::string& value, const char* goal = "", bool met = true) {
+    const char* verdict = *goal == '\0' ? "" : met ? "met" : "NOT";
+    std::printf("| %-44s | %-22s | %-10s | %-4s |\n", figure, value.c_str(), goal, verdict);
+}
+
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+// CPU seconds of the whole process and of its main (io_context) thread over `work`.
+struct CpuShare {
+    double process = 0;
+    double main_thread = 0;
+};
+
+template <class Work>
+CpuShare cpu_share_during(pid_t pid, Work&& work) {
+    const auto p0 = bench::cpu_seconds(pid).value_or(0), m0 = bench::cpu_seconds(pid, pid).value_or(0);
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {(bench::cpu_seconds(pid).value_or(0) - p0) / wall, (bench::cpu_seconds(pid, pid).value_or(0) - m0) / wall};
+}
+
+int run(const Options& o) {
+    bench::ArmdProcess armd(o.armd);
+    if (!armd.wait_ready(30)) {
+        std::cerr << "armd did not start; see its log in " << armd.dir() << "\n";
+        return 1;
+    }
+    const auto status = bench::http_get_body(armd.port(), "/api/status", armd.token());
+    if (!status) {
+        std::cerr << "GET /api/status failed\n";
+        return 1;
+    }
+    const bench::WrkRun wrk{1, 32, o.wrk_seconds};
+    std::cerr << "wrk: armd /api/status (" << status->size() << " bytes), then nginx...\n";
+    const auto armd_rps = bench::wrk_rate("http://127.0.0.1:" + std::to_string(armd.port()) + "/api/status",
+                                          "X-Api-Key: " + armd.token(), wrk);
+    const auto nginx_rps = bench::nginx_rate(status->size(), wrk);
+
+    std::cerr << "idle " << o.ws_seconds << " s, then " << o.ws_clients << " WebSocket clients...\n";
+    const auto idle = cpu_share_during(armd.pid(), [&] { std::this_thread::sleep_for(std::chrono::seconds(o.ws_seconds)); });
+    bench::WsResult ws;
+    const auto loaded = cpu_share_during(armd.pid(), [&] {
+        ws = bench::run_ws_clients(armd.port(), armd.token(), o.ws_clients, std::chrono::seconds(o.ws_seconds));
+    });
+    const long rss_kb = bench::vm_kb(armd.pid(), "VmRSS");
+    const long hwm_kb = bench::vm_kb(armd.pid(), "VmHWM");
+
+    std::cerr << o.jogs << " continuous jogs...\n";
+    const auto jogs = bench::jog_round_trips(armd.port(), armd.token(), o.jogs);
+
+    std::printf("| %-44s | %-22s | %-10s | %-4s |\n", "figure", "measured", "goal", "");
+    std::printf("|%s|%s|%s|%s|\n", std::string(46, '-').c_str(), std::string(24, '-').c_str(), std::string(12, '-').c_str(),
+                std::string(6, '-').c_str());
+    const double ratio = armd_rps && nginx_rps ? *armd_rps / *nginx_rps : 0;
+    row("GET /api/status req/s (wrk -t1 -c32)", armd_rps ? fixed(*armd_rps, 0) : "failed");
+    row("nginx, same-size static file, req/s", nginx_rps ? fixed(*nginx_rps, 0) : "failed");
+    row("armd / nginx", fixed(ratio, 2), ">= 0.5", ratio >= 0.5);
+    row("WS clients subscribed to ir", std::to_string(ws.subscribed) + " of " + std::to_string(ws.requested), "all",
+        ws.subscribed == ws.requested);
+    row("IR messages received (all clients)", std::to_string(ws.latency_ms.size()));
+    const double p50 = percentile(ws.latency_ms, 0.5), p99 = percentile(ws.latency_ms, 0.99);
+    row("IR publish -> receive p50 / p99, ms", fixed(p50, 3) + " / " + fixed(p99, 3), "p99 < 5", p99 >= 0 && p99 < 5);
+    row("IR publish -> receive max, ms", fixed(percentile(ws.latency_ms, 1.0), 3));
+    row("CPU, io_context thread, with clients, %", fixed(100 * loaded.main_thread, 1), "< 10", loaded.main_thread < 0.10);
+    row("CPU, whole process (incl. simulator), %", fixed(100 * loaded.process, 1));
+    row("CPU, idle before: thread / process, %", fixed(100 * idle.main_thread, 1) + " / " + fixed(100 * idle.process, 1));
+    const double jog_p99 = jogs ? percentile(*jogs, 0.99) : -1;
+    row("POST /api/jog/continuous round trip p50, ms", jogs ? fixed(percentile(*jogs, 0.5), 3) : "failed");
+    row("  p99 (bounds jog -> serial write), ms", jogs ? fixed(jog_p99, 3) : "failed", "< 1", jog_p99 >= 0 && jog_p99 < 1);
+    row("  jogs answered 200", jogs ? std::to_string(jogs->size()) + " of " + std::to_string(o.jogs) : "0");
+    row("VmRSS after the WS run / VmHWM, MB", fixed(rss_kb / 1024.0, 1) + " / " + fixed(hwm_kb / 1024.0, 1), "< 20",
+        rss_kb > 0 && rss_kb < 20 * 1024);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parse(argc, argv));
+    } catch (const std::exception& e) {
+        std::cerr << "bench_server: " << e.what() << "\n";
+        return 2;
+    }
+}
