@@ -127,10 +127,13 @@ awaitable<Result<JobSnapshot>> SortingService::abort() {
 }
 
 awaitable<Result<std::optional<JobSnapshot>>> SortingService::emergency_stop() {
+    // The job is told first: the move the stop cuts short then fails because the job was aborted,
+    // and the job ends aborted, not in error.
+    const bool had_job = static_cast<bool>(job_);
+    if (had_job) job_->abort(make_error("emergency_stop", "emergency stop"));
     auto stopped = co_await device_.emergency_stop();
     std::optional<JobSnapshot> ended;
-    if (job_) {
-        job_->abort(make_error("emergency_stop", "emergency stop"));
+    if (had_job) {
         co_await wait_until_idle();
         ended = last_;
     }
