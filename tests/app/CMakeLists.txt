@@ -15,4 +15,4 @@ target_compile_definitions(armd_app_tests PRIVATE
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(armd_app_tests armd)
 armd_warnings(armd_app_tests)
-gtest_discover_tests(armd_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
+gtest_discover_tests(armd_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app RUN_SERIAL TRUE)

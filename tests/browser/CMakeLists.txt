@@ -15,6 +15,7 @@ if(TARGET armd)
              COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs)
     set_tests_properties(browser.page PROPERTIES
         LABELS browser
+        RUN_SERIAL TRUE
         FIXTURES_REQUIRED armd_web
         TIMEOUT 480
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")

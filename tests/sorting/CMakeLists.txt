@@ -17,4 +17,4 @@ add_executable(armd_sorting_tests
 target_link_libraries(armd_sorting_tests PRIVATE armd_sorting_stack GTest::gtest_main)
 armd_warnings(armd_sorting_tests)
 target_compile_options(armd_sorting_tests PRIVATE -Wno-mismatched-new-delete)
-gtest_discover_tests(armd_sorting_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sorting)
+gtest_discover_tests(armd_sorting_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sorting RUN_SERIAL TRUE)

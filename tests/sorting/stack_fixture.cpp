@@ -50,6 +50,10 @@ Stack::Stack(StackOptions options) : dir_(fresh_dir()), config_file_(dir_ / "al5
     device_options.settings.watchdog_ms = 20000;
     device_options.settings.report_ms = 40;
     device_options.heartbeat_interval = std::chrono::milliseconds(50);
+    // At a high time factor the board talks many times faster than the host's clock runs, and a
+    // loaded CI host can be slow to read it: the wall-clock reply and silence limits get room.
+    device_options.command_timeout = std::chrono::milliseconds(2000);
+    device_options.silence_timeout = std::chrono::milliseconds(2000);
     device_ = std::make_unique<device::Device>(io_.get_executor(), device_options, arm_, sensor_);
     store_ = std::make_unique<store::Store>(store::Store::open((dir_ / "armd.sqlite").string()).value());
     service_ = std::make_unique<SortingService>(io_.get_executor(), *device_, *store_,
