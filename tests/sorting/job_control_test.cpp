@@ -132,7 +132,7 @@ TEST(JobControl, AFullPlacementAreaStopsModeThreeAndSaysSo) {
 TEST(JobControl, UntilEmptyCompletesWhenTheAreaStaysEmptyOnTheBoardsClock) {
     // The feed gap must stay under the 3 s "empty" window, so it cannot be long; a slower clock
     // keeps the check after each pick ahead of the next feed on a loaded host.
-    Stack stack(StackOptions{"single-bin.json", 5.0, {}});
+    Stack stack(testing::StackOptions{"single-bin.json", 5.0, {}});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
