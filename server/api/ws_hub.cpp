@@ -89,12 +89,6 @@ std::optional<TopicKind> Hub::topic_kind(std::string_view name) const {
     return it->second.kind;
 }
 
-std::vector<std::string> Hub::topics() const {
-    std::vector<std::string> names;
-    for (const auto& [name, topic] : topics_) names.push_back(name);
-    return names;
-}
-
 Status Hub::publish(std::string_view name, const nlohmann::json& data) {
     const auto it = topics_.find(name);
     if (it == topics_.end()) {

@@ -80,7 +80,6 @@ public:
     // Topics are fixed up front so a typo in a subscribe message is reported, not silently empty.
     void add_topic(std::string name, TopicKind kind);
     std::optional<TopicKind> topic_kind(std::string_view name) const;
-    std::vector<std::string> topics() const;
 
     // Sends `{"topic","data","seq","t"}` to every subscriber; seq counts per topic from 1 so a
     // client can see what it skipped, t is Unix time in seconds. Error unknown_topic.
