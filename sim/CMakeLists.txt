@@ -26,6 +26,6 @@ target_link_libraries(armd_sim
 armd_warnings(armd_sim)
 
 add_executable(armsim armsim_main.cpp armsim_options.cpp control_channel.cpp)
-target_link_libraries(armsim PRIVATE armd_sim)
+target_link_libraries(armsim PRIVATE armd_sim armd_resource_path)
 armd_warnings(armsim)
 target_compile_definitions(armsim PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "arm/config_loader.hpp"
+#include "common/resource_path.hpp"
 #include "sim/armsim_options.hpp"
 #include "sim/control_channel.hpp"
 
@@ -44,7 +45,8 @@ int run(const sim::ArmsimOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const auto options = armd::sim::parse_armsim_options({argv + 1, argv + argc}, ARMD_CONFIG_DIR);
+    const auto options = armd::sim::parse_armsim_options({argv + 1, argv + argc},
+                                                          armd::resource_path("config", ARMD_CONFIG_DIR));
     if (!options) {
         std::cerr << options.error().message << "\n";
         return options.error().message.starts_with("\n") ? 0 : 2;

@@ -7,6 +7,8 @@ namespace armd::api {
 namespace {
 
 constexpr std::size_t kPruneAbove = 1024;
+// Longer tokens always count as new guesses, so that remembering them stays cheap.
+constexpr std::size_t kRememberUpTo = 128;
 
 }  // namespace
 
@@ -37,10 +39,25 @@ bool AuthThrottle::blocked(const std::string& address, Clock::time_point now) {
     return failures(address, now) >= config_.block_after;
 }
 
-milliseconds AuthThrottle::record_failure(const std::string& address, Clock::time_point now) {
+bool AuthThrottle::repeats(const Entry& entry, std::string_view token) {
+    if (token.size() > kRememberUpTo) return false;
+    const auto kept = entry.recent.begin() + static_cast<std::ptrdiff_t>(std::min(entry.remembered, entry.recent.size()));
+    return std::find(entry.recent.begin(), kept, token) != kept;
+}
+
+void AuthThrottle::remember(Entry& entry, std::string_view token) {
+    if (token.size() > kRememberUpTo) return;
+    entry.recent[entry.remembered % entry.recent.size()] = token;
+    ++entry.remembered;
+}
+
+milliseconds AuthThrottle::record_failure(const std::string& address, std::string_view token,
+                                          Clock::time_point now) {
     prune(now);
-    auto [it, inserted] = failures_.try_emplace(address, Entry{0, now});
+    auto [it, inserted] = failures_.try_emplace(address, Entry{0, now, {}, 0});
     if (!inserted) decay(it->second, now);
+    if (repeats(it->second, token)) return milliseconds{0};
+    remember(it->second, token);
     const std::size_t count = ++it->second.failures;
     if (count <= config_.free_failures) return milliseconds{0};
     // Doubling per failure, computed with a capped shift so many failures cannot overflow.

@@ -60,7 +60,7 @@ net::awaitable<std::optional<Response>> authenticate(ServerState& state, Request
         ctx.set_authenticated(true);
         co_return std::nullopt;
     }
-    const auto delay = state.throttle.record_failure(address, Clock::now());
+    const auto delay = state.throttle.record_failure(address, *token, Clock::now());
     log::warn("auth.bad_token", {{"client", address}, {"delay_ms", delay.count()}});
     if (delay.count() > 0) {
         net::steady_timer timer(state.io, delay);

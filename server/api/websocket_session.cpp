@@ -197,7 +197,7 @@ private:
             state_->ws_authenticated.insert(id_);
             with_token_ = true;
         } else if (presented || !state_->config.public_reads) {
-            state_->throttle.record_failure(client_address_, now);
+            state_->throttle.record_failure(client_address_, presented ? token->get<std::string>() : "", now);
             request_close(websocket::close_code::policy_error, "invalid token");
             return;
         }

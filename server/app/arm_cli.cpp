@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "arm/config_loader.hpp"
+#include "common/resource_path.hpp"
 #include "arm/servo_calibration.hpp"
 
 namespace armd::app {
@@ -12,17 +13,19 @@ namespace {
 
 const std::vector<OptionSpec> kCommonOptions = {{"--json", 0}, {"--config", 1}, {"--help", 0}};
 
+std::filesystem::path default_config() { return resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG); }
+
 std::string config_path(const ParsedArgs& args) {
     if (args.has("--config")) return std::string(args.value("--config"));
     if (const char* env = std::getenv("ARMD_CONFIG"); env != nullptr && *env != '\0') return env;
-    return ARMD_DEFAULT_CONFIG;
+    return default_config().string();
 }
 
 void print_usage(const ArmCommand& command, std::ostream& out) {
     out << "usage: armd " << command.name << ' ' << command.usage << "\n"
         << "common options: --json (machine-readable output), --config FILE (default "
            "$ARMD_CONFIG, else "
-        << ARMD_DEFAULT_CONFIG << ")\n";
+        << default_config().string() << ")\n";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "app/cli_args.hpp"
+#include "common/resource_path.hpp"
 
 namespace armd::app {
 
@@ -90,9 +91,12 @@ std::filesystem::path default_db() {
 void fill_defaults(ServeOptions& o) {
     if (o.db.empty()) o.db = default_db();
     if (o.token_file.empty()) o.token_file = o.db.string() + ".token";
-    if (o.config.empty()) o.config = ARMD_DEFAULT_CONFIG;
-    if (o.scenario.empty()) o.scenario = ARMD_DEFAULT_SCENARIO;
-    if (o.web_root.empty() && std::filesystem::is_directory(ARMD_DEFAULT_WEB_ROOT)) o.web_root = ARMD_DEFAULT_WEB_ROOT;
+    if (o.config.empty()) o.config = resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG);
+    if (o.scenario.empty()) o.scenario = resource_path("config/scenarios/default.json", ARMD_DEFAULT_SCENARIO);
+    if (o.web_root.empty()) {
+        const auto web_root = resource_path("web", ARMD_DEFAULT_WEB_ROOT);
+        if (std::filesystem::is_directory(web_root)) o.web_root = web_root;
+    }
 }
 
 }  // namespace

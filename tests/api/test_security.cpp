@@ -58,17 +58,17 @@ TEST(Auth, RepeatedBadTokensAreSlowedThenRefusedPerAddress) {
     config.auth_throttle = {.free_failures = 1, .base_delay = 100ms, .max_delay = 1s,
                             .block_after = 3, .decay = std::chrono::minutes(10)};
     TestServer ts(config);
-    const Headers bad{{"X-Api-Key", std::string(64, '0')}};
+    auto bad = [](char digit) { return Headers{{"X-Api-Key", std::string(64, digit)}}; };
     auto timed = [&](const Headers& headers) {
         const auto start = std::chrono::steady_clock::now();
         auto reply = http_request(ts.port(), "GET", "/api/echo/1", headers);
         return std::pair{reply.status, std::chrono::steady_clock::now() - start};
     };
-    EXPECT_EQ(timed(bad).first, 401);
-    auto [second, second_took] = timed(bad);
+    EXPECT_EQ(timed(bad('0')).first, 401);
+    auto [second, second_took] = timed(bad('1'));
     EXPECT_EQ(second, 401);
     EXPECT_GE(second_took, 100ms);  // the server waited before answering
-    EXPECT_EQ(timed(bad).first, 429);
+    EXPECT_EQ(timed(bad('2')).first, 429);
     // Blocked means blocked: the right token from this address is refused too, for now.
     auto blocked = http_request(ts.port(), "GET", "/api/echo/1", kAuth);
     EXPECT_EQ(blocked.status, 429);
@@ -76,6 +76,20 @@ TEST(Auth, RepeatedBadTokensAreSlowedThenRefusedPerAddress) {
     EXPECT_FALSE(blocked.header("retry-after").empty());
     // Another address is unaffected.
     EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1", kAuth, "", "127.0.0.2").status, 200);
+}
+
+// A page left open with an old token polls with it for hours: that is one guess, not thousands,
+// and the operator's right token from the same address keeps working.
+TEST(Auth, AStaleTokenPolledOverAndOverLocksNobodyOut) {
+    ServerConfig config = test_config();
+    config.auth_throttle = {.free_failures = 1, .base_delay = 100ms, .max_delay = 1s,
+                            .block_after = 3, .decay = std::chrono::minutes(10)};
+    TestServer ts(config);
+    const Headers stale{{"X-Api-Key", std::string(64, 'f')}};
+    for (int poll = 0; poll < 20; ++poll) {
+        EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1", stale).status, 401);
+    }
+    EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1", kAuth).status, 200);
 }
 
 TEST(Origin, ForeignOriginRefusedOnStateChangingRequests) {

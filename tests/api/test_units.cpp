@@ -60,21 +60,51 @@ TEST(AuthThrottle, DelaysGrowThenBlockThenDecay) {
                            .block_after = 6, .decay = 10s});
     const auto t0 = Clock::now();
     const std::string ip = "10.0.0.1";
-    EXPECT_EQ(throttle.record_failure(ip, t0), 0ms);
-    EXPECT_EQ(throttle.record_failure(ip, t0), 0ms);
-    EXPECT_EQ(throttle.record_failure(ip, t0), 100ms);
-    EXPECT_EQ(throttle.record_failure(ip, t0), 200ms);
-    EXPECT_EQ(throttle.record_failure(ip, t0), 350ms);
+    int guesses = 0;
+    const auto guess = [&](Clock::time_point at) {
+        return throttle.record_failure(ip, "guess-" + std::to_string(++guesses), at);
+    };
+    EXPECT_EQ(guess(t0), 0ms);
+    EXPECT_EQ(guess(t0), 0ms);
+    EXPECT_EQ(guess(t0), 100ms);
+    EXPECT_EQ(guess(t0), 200ms);
+    EXPECT_EQ(guess(t0), 350ms);
     EXPECT_FALSE(throttle.blocked(ip, t0));
-    EXPECT_EQ(throttle.record_failure(ip, t0), 350ms);
+    EXPECT_EQ(guess(t0), 350ms);
     EXPECT_TRUE(throttle.blocked(ip, t0));
     EXPECT_FALSE(throttle.blocked("10.0.0.2", t0));
     EXPECT_FALSE(throttle.blocked(ip, t0 + 10s));
     EXPECT_EQ(throttle.failures(ip, t0 + 30s), 3u);
     EXPECT_EQ(throttle.failures(ip, t0 + 10min), 0u);
-    throttle.record_failure(ip, t0 + 10min);
+    guess(t0 + 10min);
     throttle.record_success(ip);
     EXPECT_EQ(throttle.failures(ip, t0 + 10min), 0u);
+}
+
+TEST(AuthThrottle, AStaleTokenRepeatedIsOneGuess) {
+    AuthThrottle throttle({.free_failures = 1, .base_delay = 100ms, .max_delay = 1s,
+                           .block_after = 3, .decay = 10min});
+    const auto t0 = Clock::now();
+    const std::string ip = "127.0.0.1";
+    EXPECT_EQ(throttle.record_failure(ip, "stale", t0), 0ms);
+    for (int poll = 0; poll < 50; ++poll) EXPECT_EQ(throttle.record_failure(ip, "stale", t0), 0ms);
+    EXPECT_EQ(throttle.failures(ip, t0), 1u);
+    EXPECT_FALSE(throttle.blocked(ip, t0));
+    // An empty token is a guess like any other, and so is its repeat only once.
+    EXPECT_EQ(throttle.record_failure(ip, "", t0), 100ms);
+    EXPECT_EQ(throttle.record_failure(ip, "", t0), 0ms);
+    EXPECT_EQ(throttle.failures(ip, t0), 2u);
+    // Only the last four are remembered: the fifth new guess pushes "stale" out.
+    for (const char* token : {"a", "b", "c"}) throttle.record_failure(ip, token, t0);
+    EXPECT_TRUE(throttle.blocked(ip, t0));
+    EXPECT_EQ(throttle.failures(ip, t0), 5u);
+    throttle.record_failure(ip, "stale", t0);
+    EXPECT_EQ(throttle.failures(ip, t0), 6u);
+    // Tokens too long to remember always count.
+    const std::string long_guess(200, 'x');
+    throttle.record_failure(ip, long_guess, t0);
+    throttle.record_failure(ip, long_guess, t0);
+    EXPECT_EQ(throttle.failures(ip, t0), 8u);
 }
 
 TEST(ControlLease, OneHolderRenewalAndExpiry) {

@@ -52,4 +52,8 @@ if(TARGET armd)
     armd_cli_test(workspace_bad_samples 2 "--samples must be" workspace --samples -5)
     armd_cli_test(bad_config 1 "cannot read config file" fk 0 0 0 0 0 --config /nonexistent.json)
     armd_cli_test(unknown_option 2 "unknown option --frobnicate" fk 0 0 0 0 0 --frobnicate)
+    add_test(NAME arm.cli.installed_layout
+        COMMAND ${CMAKE_COMMAND} -DARMD=$<TARGET_FILE:armd> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_layout.cmake)
+    set_tests_properties(arm.cli.installed_layout PROPERTIES LABELS arm)
 endif()

@@ -8,6 +8,13 @@ import { readStatus, readJoints, readGripper, readPose, readLink, readJob, readL
 
 const POLL_WHILE_LIVE_MS = 3000;
 const POLL_WITHOUT_STREAM_MS = 1000;
+// A refused token will not start working by itself: ask again now and then, not every second.
+const POLL_WHILE_REFUSED_MS = 10000;
+
+function nextPollMs(refused) {
+  if (refused) return POLL_WHILE_REFUSED_MS;
+  return stream.isLive() ? POLL_WHILE_LIVE_MS : POLL_WITHOUT_STREAM_MS;
+}
 
 function applyStatus(status) {
   for (const [key, value] of Object.entries(status)) {
@@ -15,14 +22,20 @@ function applyStatus(status) {
   }
 }
 
+let pollTimer = null;
+
 async function poll() {
+  clearTimeout(pollTimer);
+  let refused = false;
   try {
     applyStatus(readStatus(await api.get('/api/status')));
   } catch (error) {
-    const state = error.status === 0 ? 'server unreachable' : error.status === 401 ? 'token refused' : 'server error';
+    refused = error.status === 401;
+    const state = error.status === 0 ? 'server unreachable' : refused ? 'token refused' : 'server error';
     store.set('link', { state, url: null, message: error.status === 0 ? null : error.message });
   } finally {
-    setTimeout(poll, stream.isLive() ? POLL_WHILE_LIVE_MS : POLL_WITHOUT_STREAM_MS);
+    clearTimeout(pollTimer);  // a poll started by refreshStatus meanwhile: keep one timer
+    pollTimer = setTimeout(poll, nextPollMs(refused));
   }
 }
 
@@ -33,8 +46,9 @@ function onJoints(data) {
   if (data?.pose) store.set('pose', readPose(data.pose));
 }
 
+// Polls now (a new token was entered) and restarts the poll's rhythm from here.
 export function refreshStatus() {
-  return api.get('/api/status').then((raw) => applyStatus(readStatus(raw)));
+  return poll();
 }
 
 export function startLiveState() {
