@@ -1,8 +1,8 @@
 # The operator page in Chromium against a real `armd serve --sim` (see docs/web.md). Registered
 # only when the armd program is part of the build; then node and the page's npm packages are
 # required, never skipped.
-# Opt-in until the page run is stable on a loaded CI host (see issue 7): -DARMD_BROWSER_TESTS=ON.
-option(ARMD_BROWSER_TESTS "Run the Playwright tests of the page in headless Chromium" OFF)
+# -DARMD_BROWSER_TESTS=OFF leaves them out, for a machine without Chromium.
+option(ARMD_BROWSER_TESTS "Run the Playwright tests of the page in headless Chromium" ON)
 if(TARGET armd AND ARMD_BROWSER_TESTS)
     find_program(ARMD_NODE node REQUIRED)
     find_program(ARMD_NPM npm REQUIRED)

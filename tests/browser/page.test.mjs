@@ -41,6 +41,18 @@ async function currentJobId() {
   return json?.job?.id ?? json?.job?.job_id ?? null;
 }
 
+// Waits until every servo has a position and none is moving: a manual move still running refuses
+// the next one (409 motion_running), and on a loaded host the first move from limp takes a while.
+async function armAtRest(timeoutMs = 60000) {
+  return until('the arm to come to rest', async () => {
+    const { json } = await api(server, 'GET', '/api/status');
+    const list = joints(json);
+    const resting = json?.device?.moving === false && list.length === 5 &&
+      list.every((j) => j.angle_deg !== null && !j.moving) && json?.gripper?.moving === false;
+    return resting ? json : null;
+  }, timeoutMs);
+}
+
 // Waits until the joint has not moved by more than `tolerance` over `quietMs`.
 async function settled(joint, quietMs = 400, tolerance = 0.2) {
   let previous = await jointAngle(joint);
@@ -71,6 +83,7 @@ before(async () => {
   await page.locator('#pose-pitch').fill('0');
   await page.locator('#pose-move').click();
   await until('the page to show the joints', async () => (await page.locator('#joint-base .joint-angle').textContent()) !== '—', 30000);
+  await armAtRest();
 });
 
 after(async () => {
