@@ -38,6 +38,7 @@ add_library(armd_store
     sql_filter.cpp
     statistics.cpp
     store.cpp
+    wal_checkpointer.cpp
     ${ARMD_MIGRATIONS_CPP})
-target_link_libraries(armd_store PUBLIC armd_common PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(armd_store PUBLIC armd_common PRIVATE armd_log SQLite::SQLite3 nlohmann_json::nlohmann_json)
 armd_warnings(armd_store)

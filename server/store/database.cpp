@@ -113,14 +113,11 @@ Result<Statement> Database::prepare(std::string_view sql) {
     return Statement(stmt);
 }
 
-Result<Statement*> Database::cached(const std::string& sql) {
-    if (auto found = cache_.find(sql); found != cache_.end()) {
-        found->second.reset();
-        return &found->second;
-    }
+Result<CachedStatement> Database::cached(const std::string& sql) {
+    if (auto found = cache_.find(sql); found != cache_.end()) return CachedStatement(found->second);
     auto prepared = prepare(sql);
     if (!prepared) return prepared.error();
-    return &cache_.emplace(sql, std::move(prepared).value()).first->second;
+    return CachedStatement(cache_.emplace(sql, std::move(prepared).value()).first->second);
 }
 
 std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_.get()); }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -44,6 +45,26 @@ private:
     std::unique_ptr<sqlite3_stmt, Finalizer> stmt_;
 };
 
+// A statement lent from the connection's cache, reset when the handle goes: a stepped statement
+// left as it is holds its read snapshot open, and no WAL checkpoint can get past that snapshot.
+class CachedStatement {
+public:
+    explicit CachedStatement(Statement& statement) : statement_(&statement) {}
+    CachedStatement(CachedStatement&& other) noexcept : statement_(std::exchange(other.statement_, nullptr)) {}
+    CachedStatement(const CachedStatement&) = delete;
+    CachedStatement& operator=(const CachedStatement&) = delete;
+    CachedStatement& operator=(CachedStatement&&) = delete;
+    ~CachedStatement() {
+        if (statement_) statement_->reset();
+    }
+
+    Statement* operator->() const { return statement_; }
+    Statement& operator*() const { return *statement_; }
+
+private:
+    Statement* statement_;
+};
+
 class Database {
 public:
     static Result<Database> open(const std::string& path);
@@ -51,9 +72,8 @@ public:
     // Runs one or more statements that return no rows.
     Status exec(std::string_view sql);
     Result<Statement> prepare(std::string_view sql);
-    // A statement prepared once per connection and reset before it is handed out again; for
-    // the fixed SQL of hot paths.
-    Result<Statement*> cached(const std::string& sql);
+    // A statement prepared once per connection, for the fixed SQL of hot paths.
+    Result<CachedStatement> cached(const std::string& sql);
 
     std::int64_t last_insert_rowid() const;
     std::int64_t changes() const;

@@ -11,13 +11,24 @@ namespace {
 // i.e. the last objects sorted, while commits skip an fsync each and stay well under the 2 ms
 // an insert may take during sorting. The busy timeout covers a reader's brief checkpoint lock.
 // The 64 MiB page cache (default 2 MiB) holds the hot parts of the indexes of a million objects;
-// with less, inserts and wide queries go to the disk for every index page.
+// with less, inserts and wide queries go to the disk for every index page. Checkpoints run on
+// the WalCheckpointer's thread, never inside a commit.
 constexpr std::string_view connection_settings =
     "PRAGMA journal_mode = WAL;"
     "PRAGMA synchronous = NORMAL;"
     "PRAGMA foreign_keys = ON;"
     "PRAGMA busy_timeout = 5000;"
     "PRAGMA cache_size = -65536;";
+
+constexpr auto checkpoint_period = std::chrono::milliseconds(500);
+
+Result<bool> in_wal_mode(Database& db) {
+    auto statement = db.prepare("PRAGMA journal_mode");
+    if (!statement) return statement.error();
+    auto row = statement->step();
+    if (!row) return row.error();
+    return *row && statement->column_text(0) == "wal";
+}
 
 }  // namespace
 
@@ -26,7 +37,13 @@ Result<Store> Store::open(const std::string& path) {
     if (!db) return db.error();
     if (auto status = db->exec(connection_settings); !status) return status.error();
     if (auto status = migrate(*db, bundled_migrations()); !status) return status.error();
-    return Store(std::move(db).value());
+    auto wal = in_wal_mode(*db);
+    if (!wal) return wal.error();
+    if (!*wal) return Store(std::move(db).value(), nullptr);
+    auto checkpointer = WalCheckpointer::start(path, checkpoint_period);
+    if (!checkpointer) return checkpointer.error();
+    if (auto status = db->exec("PRAGMA wal_autocheckpoint = 0;"); !status) return status.error();
+    return Store(std::move(db).value(), std::move(checkpointer).value());
 }
 
 Result<Job> Store::create_job(int mode, const std::string& parameters_json,

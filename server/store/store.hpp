@@ -3,6 +3,7 @@
 // and the one writer; it is not thread-safe, so keep it on one thread (the io_context).
 // Another Store on the same file may read concurrently (WAL).
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@
 #include "store/objects.hpp"
 #include "store/records.hpp"
 #include "store/statistics.hpp"
+#include "store/wal_checkpointer.hpp"
 
 namespace armd::store {
 
@@ -41,10 +43,14 @@ public:
 
     // For maintenance and checks (integrity_check, EXPLAIN QUERY PLAN).
     Database& database() { return db_; }
+    // The background WAL checkpoints so far (none for an in-memory database, which has no WAL).
+    CheckpointProgress checkpoints() const { return checkpointer_ ? checkpointer_->progress() : CheckpointProgress{}; }
 
 private:
-    explicit Store(Database db) : db_(std::move(db)) {}
+    Store(Database db, std::unique_ptr<WalCheckpointer> checkpointer)
+        : db_(std::move(db)), checkpointer_(std::move(checkpointer)) {}
     Database db_;
+    std::unique_ptr<WalCheckpointer> checkpointer_;  // after db_: stops before the store's connection closes
 };
 
 }  // namespace armd::store

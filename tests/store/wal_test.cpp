@@ -1,0 +1,57 @@
+// The WAL is checkpointed off the writer's path: commits never run a checkpoint themselves, and the
+// background one brings the database file up to date once writing pauses.
+#include <thread>
+
+#include "store_fixture.hpp"
+
+namespace armd::store::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+class WalTest : public StoreTest {};
+
+std::int64_t pragma_int(Store& store, const char* sql) {
+    auto statement = store.database().prepare(sql);
+    EXPECT_TRUE(statement.ok());
+    EXPECT_TRUE(statement->step().value());
+    return statement->column_int64(0);
+}
+
+TEST_F(WalTest, CommitsNeverCheckpointAndTheBackgroundOneCatchesUp) {
+    constexpr int objects = 1500;
+    {
+        Store store = open_store();
+        EXPECT_EQ(pragma_int(store, "PRAGMA wal_autocheckpoint"), 0);
+        const Job job = start_job(store);
+        for (int i = 0; i < objects; ++i) ASSERT_TRUE(store.record_object(object_of(job, i, 40 + i % 60)).ok());
+        // Far more frames than SQLite's default threshold of 1000 pages have been written; with
+        // autocheckpoint off, only the checkpointer can have moved them into the database.
+        const auto deadline = std::chrono::steady_clock::now() + 20s;
+        CheckpointProgress progress;
+        while (std::chrono::steady_clock::now() < deadline) {
+            progress = store.checkpoints();
+            if (progress.runs > 0 && progress.wal_frames > 0 && progress.checkpointed_frames == progress.wal_frames) break;
+            std::this_thread::sleep_for(50ms);
+        }
+        EXPECT_GT(progress.wal_frames, 0);
+        EXPECT_EQ(progress.checkpointed_frames, progress.wal_frames);
+    }
+    Store reopened = open_store();
+    EXPECT_EQ(pragma_int(reopened, "SELECT count(*) FROM objects"), objects);
+    auto check = reopened.database().prepare("PRAGMA integrity_check");
+    ASSERT_TRUE(check.ok());
+    ASSERT_TRUE(check->step().value());
+    EXPECT_EQ(check->column_text(0), "ok");
+}
+
+TEST_F(WalTest, AnInMemoryStoreHasNoCheckpointer) {
+    auto store = Store::open(":memory:");
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    EXPECT_EQ(store->checkpoints().runs, 0u);
+    const Job job = start_job(*store);
+    EXPECT_TRUE(store->record_object(object_of(job, 1, 50)).ok());
+}
+
+}  // namespace
+}  // namespace armd::store::testing
