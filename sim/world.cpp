@@ -73,7 +73,10 @@ void World::feed(double dt_s) {
         return;
     }
     area_empty_s_ += dt_s;
-    if (area_empty_s_ < scenario_.feed.delay_s) return;
+    // Like an operator who waits until the arm has let go of the last object: an object put down
+    // while the arm still carries one would look like a missed grasp to the check that follows
+    // every pick, however slowly the host runs.
+    if (area_empty_s_ < scenario_.feed.delay_s || held_) return;
     SimObject object;
     object.id = next_id_++;
     object.spec = feed_queue_.front();

@@ -60,6 +60,8 @@ private:
         std::uint16_t seq;
         std::shared_ptr<Pending<CommandResult>> done;
         std::vector<std::string> output;
+        std::string text;
+        int resends = 0;
     };
     // A condition on the state someone awaits; evaluated after every change.
     struct Watcher {
@@ -96,6 +98,10 @@ private:
 
     // Requests and waiters (device_requests.cpp).
     void pump_commands();
+    // (Re)sends the line in flight under a fresh sequence number and starts its reply timer.
+    void send_in_flight();
+    // Sends the line in flight again if it has tries left; false once it has used them all.
+    bool resend_in_flight();
     void finish_in_flight(CommandResult result);
     void fail_requests(const Error& error);
     boost::asio::awaitable<Status> wait_for(std::function<std::optional<Status>(const DeviceState&)> check,

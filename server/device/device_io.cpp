@@ -7,6 +7,15 @@ namespace armd::device {
 
 namespace asio = boost::asio;
 
+namespace {
+
+// The host only ever sends well-formed lines, so a checksum, length or malformed-number refusal
+// (docs/protocol.md) means the line was damaged on the way: a garbled byte, or a lost terminator
+// that ran two lines together.
+bool line_was_garbled(const ReplyLine& reply) { return reply.code == 1 || reply.code == 2 || reply.code == 4; }
+
+}  // namespace
+
 void DeviceCore::start_read(const std::shared_ptr<Session>& session) {
     session->stream->async_read_some(asio::buffer(session->read_buffer),
                                      [self = shared_from_this(), session](auto ec, std::size_t n) {
@@ -92,6 +101,7 @@ void DeviceCore::on_reply(const ReplyLine& reply) {
         return;
     }
     ++state_.counters.firmware_errors;
+    if (line_was_garbled(reply) && resend_in_flight()) return;
     finish_in_flight(errors::firmware_error(reply.code, reply.text));
     changed(EventKind::counters, "firmware_error");
 }

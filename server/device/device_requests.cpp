@@ -8,6 +8,16 @@ namespace armd::device {
 
 namespace asio = boost::asio;
 
+namespace {
+
+// Every line command is idempotent: moves and settings name absolute values, H holds where the
+// arm is, Q and VER only read. So a line that got no readable reply can go again whether or not
+// the board ran it; at worst a move is re-timed from where it got to. Three tries is far beyond
+// what one damaged byte in a thousand needs.
+constexpr int kMaxResends = 3;
+
+}  // namespace
+
 asio::awaitable<CommandResult> DeviceCore::command(std::string text, bool during_handshake) {
     const auto self = shared_from_this();
     if (!session_ || (!during_handshake && state_.link != LinkState::ready))
@@ -22,16 +32,33 @@ void DeviceCore::pump_commands() {
     if (in_flight_ || queue_.empty() || !session_) return;
     Request request = std::move(queue_.front());
     queue_.pop_front();
+    in_flight_ = InFlight{0, std::move(request.done), {}, std::move(request.text), 0};
+    send_in_flight();
+}
+
+void DeviceCore::send_in_flight() {
     const std::uint16_t seq = next_seq_++;
-    in_flight_ = InFlight{seq, std::move(request.done), {}};
-    write(frame_command(seq, request.text), false);
+    in_flight_->seq = seq;
+    write(frame_command(seq, in_flight_->text), false);
     reply_timer_.expires_after(options_.command_timeout);
     reply_timer_.async_wait([self = shared_from_this(), seq](boost::system::error_code ec) {
         if (ec || !self->in_flight_ || self->in_flight_->seq != seq) return;
         ++self->state_.counters.timeouts;
+        if (self->resend_in_flight()) return;
         self->finish_in_flight(make_error(errors::timeout, "no reply to N" + std::to_string(seq)));
         self->changed(EventKind::counters, "timeout");
     });
+}
+
+bool DeviceCore::resend_in_flight() {
+    if (in_flight_->resends >= kMaxResends) return false;
+    ++in_flight_->resends;
+    ++state_.counters.resends;
+    in_flight_->output.clear();
+    reply_timer_.cancel();
+    send_in_flight();
+    changed(EventKind::counters, "resend");
+    return true;
 }
 
 void DeviceCore::finish_in_flight(CommandResult result) {

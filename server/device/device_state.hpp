@@ -20,6 +20,7 @@ struct LinkCounters {
     std::uint64_t bad_crc = 0;          // device lines discarded for their checksum
     std::uint64_t timeouts = 0;         // commands that got no reply in time
     std::uint64_t firmware_errors = 0;  // commands answered error:<code>
+    std::uint64_t resends = 0;          // lines sent again because the board could not read them
     std::uint64_t resets = 0;           // banners seen (every board start)
     std::uint64_t disconnects = 0;      // links lost after opening
     std::uint64_t status_reports = 0;

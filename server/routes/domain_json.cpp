@@ -51,7 +51,7 @@ json device_json(const device::DeviceState& state) {
                    {"board_time_ms", state.board_time_ms},
                    {"counters",
                     {{"bad_crc", c.bad_crc}, {"timeouts", c.timeouts}, {"firmware_errors", c.firmware_errors},
-                     {"resets", c.resets}, {"disconnects", c.disconnects}, {"ir_samples", c.ir_samples}}}};
+                     {"resends", c.resends}, {"resets", c.resets}, {"disconnects", c.disconnects}, {"ir_samples", c.ir_samples}}}};
     if (state.last_alarm) device["last_alarm"] = {{"code", state.last_alarm->code}, {"text", state.last_alarm->text}};
     return device;
 }

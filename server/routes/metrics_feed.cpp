@@ -33,6 +33,7 @@ void MetricsFeed::on_device(const device::DeviceState& s) {
     add("bad_crc", s.counters.bad_crc, seen_.bad_crc);
     add("timeout", s.counters.timeouts, seen_.timeouts);
     add("firmware_error", s.counters.firmware_errors, seen_.firmware_errors);
+    add("resend", s.counters.resends, seen_.resends);
     add("disconnect", s.counters.disconnects, seen_.disconnects);
 }
 

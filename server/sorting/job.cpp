@@ -29,6 +29,7 @@ std::string_view to_string(JobState state) {
         case JobState::stopped: return "stopped";
         case JobState::aborted: return "aborted";
         case JobState::error: return "error";
+        case JobState::interrupted: return "interrupted";
     }
     return "error";
 }
@@ -48,7 +49,7 @@ std::string_view to_string(JobPhase phase) {
 
 bool is_final(JobState state) {
     return state == JobState::completed || state == JobState::stopped || state == JobState::aborted ||
-           state == JobState::error;
+           state == JobState::error || state == JobState::interrupted;
 }
 
 store::JobStatus job_status(JobState state) {
@@ -57,6 +58,7 @@ store::JobStatus job_status(JobState state) {
         case JobState::stopped: return store::JobStatus::stopped;
         case JobState::aborted: return store::JobStatus::aborted;
         case JobState::error: return store::JobStatus::error;
+        case JobState::interrupted: return store::JobStatus::interrupted;
         default: return store::JobStatus::running;
     }
 }

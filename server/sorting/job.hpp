@@ -6,6 +6,7 @@
 //      │ stop (also from pausing/paused) ──▶ stopping ──(object done)──▶ stopped
 //      │ count reached / area empty long enough ──▶ completed
 //      │ abort, emergency stop ──▶ aborted        a device, sensor or area fault ──▶ error
+//      │ link lost, board reset ──▶ interrupted
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,7 +29,9 @@ Status validate(const JobParams& params);
 // As stored with the job: {"mode":2,"count":50} or {"mode":1,"until_empty_s":5}.
 std::string to_json(const JobParams& params);
 
-enum class JobState { running, pausing, paused, stopping, completed, stopped, aborted, error };
+// interrupted: the link went down or the board reset under the job; the arm's state is no longer
+// known, so nothing resumes by itself.
+enum class JobState { running, pausing, paused, stopping, completed, stopped, aborted, error, interrupted };
 enum class JobPhase { starting, measuring, picking, verifying, placing, returning, idle };
 
 std::string_view to_string(JobState state);

@@ -1,5 +1,6 @@
 #include "sorting/job_runner.hpp"
 
+#include "device/command_error.hpp"
 #include "sorting/plan_runner.hpp"
 
 namespace armd::sorting {
@@ -17,6 +18,14 @@ Error invalid_transition(JobState from, const char* to) {
 }
 
 std::string describe(const Error& e) { return e.code + ": " + e.message; }
+
+// A full placement area is the job's natural end for mode 3, not a fault; a lost link or a board
+// that restarted cut the job off rather than failing it.
+JobState final_state(const Error& e) {
+    if (e.code == "area_full") return JobState::stopped;
+    if (e.code == device::errors::link_down || e.code == device::errors::board_reset) return JobState::interrupted;
+    return JobState::error;
+}
 
 }  // namespace
 
@@ -80,9 +89,7 @@ awaitable<void> JobRunner::run() {
     if (ctx_.signal.aborted()) {
         finish(JobState::aborted, ctx_.signal.aborted()->message);
     } else if (!ended) {
-        // A full placement area is the job's natural end for mode 3, not a fault.
-        const bool full = ended.error().code == "area_full";
-        finish(full ? JobState::stopped : JobState::error, full ? ended.error().message : describe(ended.error()));
+        finish(final_state(ended.error()), ended.error().code == "area_full" ? ended.error().message : describe(ended.error()));
     } else if (completed_) {
         finish(JobState::completed, *completed_);
     } else {
@@ -131,7 +138,7 @@ awaitable<Status> JobRunner::sort_objects() {
         const ObjectReading& object = *look->object;
         if (!object.flagged.empty()) {
             if (auto saved = record(object, "sorting_area", store::Outcome::flagged, look->reading.first_ms); !saved)
-                co_return saved;
+                co_return saved.error();
             co_return make_error("ambiguous_reading", object.flagged + "; the object is left on the area");
         }
         auto sorted = co_await sort_one(object, look->reading.first_ms);
@@ -160,14 +167,22 @@ awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::ui
     set_phase(JobPhase::placing);
     if (auto placed = co_await cycle_.place(*destination, object); !placed) co_return placed.error();
     destinations_.fill(object.height_class);
+    // Recorded the moment it is released, so that a job cut off on the way back (link lost,
+    // board reset, a crash) still has the row of every object in a destination; the cycle time
+    // is completed once the arm is back.
+    auto id = record(object, destination->name, store::Outcome::placed, started_ms);
+    if (!id) co_return id.error();
     set_phase(JobPhase::returning);
     if (auto back = co_await cycle_.return_to_measure_pose(); !back) co_return back.error();
-    if (auto saved = record(object, destination->name, store::Outcome::placed, started_ms); !saved)
-        co_return saved.error();
+    if (auto timed = store_.set_cycle_time(*id, seconds_since(started_ms)); !timed) co_return timed.error();
     co_return true;
 }
 
-Status JobRunner::record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+double JobRunner::seconds_since(std::uint32_t started_ms) const {
+    return static_cast<double>(ctx_.device.state().board_time_ms - started_ms) / 1000.0;
+}
+
+Result<std::int64_t> JobRunner::record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
                          std::uint32_t started_ms) {
     store::SortedObject row;
     row.job_id = snapshot_.id;
@@ -179,7 +194,7 @@ Status JobRunner::record(const ObjectReading& object, const std::string& destina
     row.height_class = object.flagged.empty() ? object.height_class : store::HeightClass::unknown;
     row.confidence = object.reading.confidence;
     row.destination = destination;
-    row.cycle_time_s = static_cast<double>(ctx_.device.state().board_time_ms - started_ms) / 1000.0;
+    row.cycle_time_s = seconds_since(started_ms);
     row.outcome = outcome;
     auto id = store_.record_object(row);
     if (!id) return id.error();
@@ -187,7 +202,7 @@ Status JobRunner::record(const ObjectReading& object, const std::string& destina
     if (auto job = store_.get_job(snapshot_.id)) snapshot_.counts = job->counts;
     events_.object(row);
     events_.transition(snapshot_);
-    return Ok{};
+    return row.id;
 }
 
 }  // namespace armd::sorting

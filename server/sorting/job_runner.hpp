@@ -39,8 +39,10 @@ private:
     // One object from its reading to its row; false when the object is still on the area.
     boost::asio::awaitable<Result<bool>> sort_one(const ObjectReading& object, std::uint32_t started_ms);
     boost::asio::awaitable<Status> safe_point();
-    Status record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
-                  std::uint32_t started_ms);
+    // The object's row, its id, and the published event; cycle time up to now.
+    Result<std::int64_t> record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+                                std::uint32_t started_ms);
+    double seconds_since(std::uint32_t started_ms) const;
     void set_state(JobState state);
     void set_phase(JobPhase phase);
     void finish(JobState state, std::string message);

@@ -100,6 +100,17 @@ Result<std::int64_t> record_object(Database& db, const SortedObject& object) {
     return id;
 }
 
+Status set_cycle_time(Database& db, std::int64_t object_id, double cycle_time_s) {
+    if (!std::isfinite(cycle_time_s) || cycle_time_s < 0)
+        return invalid_object("cycle time must be a non-negative number of seconds");
+    auto update = db.cached("UPDATE objects SET cycle_time_s = ? WHERE id = ?");
+    if (!update) return update.error();
+    if (auto bound = (*update)->bind_all({cycle_time_s, object_id}); !bound) return bound.error();
+    if (auto status = (*update)->run(); !status) return status.error();
+    if (db.changes() == 0) return make_error("not_found", "no object " + std::to_string(object_id));
+    return Ok{};
+}
+
 Status record_objects(Database& db, std::span<const SortedObject> objects) {
     auto transaction = Transaction::begin(db);
     if (!transaction) return transaction.error();

@@ -70,6 +70,10 @@ Result<std::int64_t> Store::record_object(const SortedObject& object) {
     return store::record_object(db_, object);
 }
 
+Status Store::set_cycle_time(std::int64_t object_id, double cycle_time_s) {
+    return store::set_cycle_time(db_, object_id, cycle_time_s);
+}
+
 Status Store::record_objects(std::span<const SortedObject> objects) {
     return store::record_objects(db_, objects);
 }

@@ -36,6 +36,7 @@ public:
 
     Result<std::int64_t> record_object(const SortedObject& object);
     Status record_objects(std::span<const SortedObject> objects);
+    Status set_cycle_time(std::int64_t object_id, double cycle_time_s);
     Result<ObjectPage> query_objects(const ObjectQuery& query);
     Result<Statistics> statistics(const ObjectFilter& filter, double bin_width_m);
     Status export_csv(const ObjectFilter& filter, const Ordering& ordering, const CsvSink& sink,

@@ -158,6 +158,31 @@ TEST(Link, UnplugDisconnectsWithinASecondAndReconnectsWithoutReplay) {
     });
 }
 
+// About one line in ten damaged on the way: the board refuses it unexecuted or its reply is lost,
+// and the line goes again, so practically every command still succeeds.
+TEST(Link, DamagedLinesAreSentAgainUntilTheyGetThrough) {
+    LinkRig rig;
+    rig.run([&]() -> asio::awaitable<void> {
+        co_await rig.ready();
+        rig.sim.call([](sim::Simulator& s) {
+            s.set_line_faults(0.002, 0.0);
+            return 0;
+        });
+        constexpr int kCommands = 60;
+        int answered = 0;
+        for (int i = 0; i < kCommands; ++i) {
+            if ((co_await rig.device.send("Q")).ok()) ++answered;
+        }
+        rig.sim.call([](sim::Simulator& s) {
+            s.set_line_faults(0.0, 0.0);
+            return 0;
+        });
+        EXPECT_GT(rig.device.state().counters.resends, 0u);
+        // Failing needs four damaged tries in a row, about 1e-4 per command here.
+        EXPECT_GE(answered, kCommands - 2);
+    });
+}
+
 TEST(Link, SilentBoardIsDisconnectedWithinASecond) {
     LinkRig rig;
     rig.run([&]() -> asio::awaitable<void> {

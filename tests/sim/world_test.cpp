@@ -84,6 +84,25 @@ TEST(World, GraspsWhenClosingOnTheObjectAndDropsItIntoABin) {
     EXPECT_EQ(world.truth()["objects"][0]["location"], "left");
 }
 
+TEST(World, FeedsTheNextObjectOnlyOnceTheArmHasLetGo) {
+    World world(shipped_arm(), shipped_sensor(), scenario("immediate-feed"));
+    const auto& cal = world.arm().gripper.calibration;
+    world.step(0.01);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.open_us);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.closed_us);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.10), cal.closed_us);
+    ASSERT_TRUE(world.held_object());
+    for (int i = 0; i < 100; ++i) world.step(0.01);
+    EXPECT_EQ(world.objects().size(), 1u) << "an object was fed while the arm still carried one";
+    pose_world(world, grip_down_at(0.0, 0.22, 0.10), cal.closed_us);
+    EXPECT_EQ(world.objects().size(), 1u);
+    pose_world(world, grip_down_at(0.0, 0.22, 0.10), cal.open_us);
+    ASSERT_FALSE(world.held_object());
+    world.step(0.01);
+    ASSERT_EQ(world.objects().size(), 2u);
+    EXPECT_EQ(world.objects()[1].place, Place::sorting_area);
+}
+
 TEST(World, MissesAnObjectTheGripPointIsNotAt) {
     World world(shipped_arm(), shipped_sensor(), scenario("immediate-feed"));
     const auto& cal = world.arm().gripper.calibration;

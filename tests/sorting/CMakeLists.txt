@@ -18,3 +18,10 @@ target_link_libraries(armd_sorting_tests PRIVATE armd_sorting_stack GTest::gtest
 armd_warnings(armd_sorting_tests)
 target_compile_options(armd_sorting_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(armd_sorting_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sorting RUN_SERIAL TRUE)
+
+# Faults under a running job (docs/reliability.md): link pulled, board reset, line noise.
+add_executable(armd_job_fault_tests job_faults_test.cpp)
+target_link_libraries(armd_job_fault_tests PRIVATE armd_sorting_stack GTest::gtest_main)
+armd_warnings(armd_job_fault_tests)
+target_compile_options(armd_job_fault_tests PRIVATE -Wno-mismatched-new-delete)
+gtest_discover_tests(armd_job_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "sorting;faults" RUN_SERIAL TRUE)

@@ -42,6 +42,20 @@ TEST_F(ObjectTest, RecordedObjectReadsBackWithItsUnits) {
     EXPECT_EQ(read.outcome, Outcome::placed);
 }
 
+TEST_F(ObjectTest, ACycleTimeIsCompletedAfterTheRowIsWritten) {
+    Store store = open_store();
+    const Job job = start_job(store);
+    SortedObject object = object_of(job, 3, 40);
+    object.cycle_time_s = 1.5;
+    const auto id = store.record_object(object);
+    ASSERT_TRUE(id.ok()) << id.error().message;
+    ASSERT_TRUE(store.set_cycle_time(*id, 2.75).ok());
+    EXPECT_EQ(store.query_objects({})->rows.at(0).cycle_time_s, 2.75);
+    EXPECT_EQ(store.set_cycle_time(*id + 1, 2.0).error().code, "not_found");
+    EXPECT_EQ(store.set_cycle_time(*id, -1.0).error().code, "invalid_object");
+    EXPECT_EQ(store.query_objects({})->rows.at(0).cycle_time_s, 2.75);
+}
+
 TEST_F(ObjectTest, CountsFollowOutcomeAndClass) {
     Store store = open_store();
     const Job job = start_job(store);

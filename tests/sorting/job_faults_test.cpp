@@ -1,0 +1,215 @@
+// Faults under a running job, through the simulator's fault injection: the link pulled out in
+// every phase of the sort cycle (100 times), the board reset mid-job, and byte noise on the line
+// for a whole job. Each time: the job ends interrupted or cleanly, nothing moves until someone
+// acts, and the database holds exactly the objects the simulator's truth has in the bins.
+#include <array>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/this_coro.hpp>
+#include <boost/asio/use_awaitable.hpp>
+#include <map>
+
+#include "stack_fixture.hpp"
+
+namespace armd::sorting {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using testing::Stack;
+
+constexpr JobParams kSortForever{SortMode::by_bucket, std::nullopt, std::nullopt};
+
+// Link state changes with the wall time they were seen, for "within 1 s" checks.
+class LinkWatch {
+public:
+    explicit LinkWatch(device::Device& device)
+        : subscription_(device.subscribe([this](const device::DeviceState& s, const device::DeviceEvent&) {
+              if (changes_.empty() || changes_.back().first != s.link) changes_.emplace_back(s.link, Clock::now());
+          })) {}
+
+    // When the link first entered `state` at or after `since`, if it has.
+    std::optional<Clock::time_point> entered(device::LinkState state, Clock::time_point since) const {
+        for (const auto& [link, at] : changes_) {
+            if (link == state && at >= since) return at;
+        }
+        return std::nullopt;
+    }
+
+private:
+    std::vector<std::pair<device::LinkState, Clock::time_point>> changes_;
+    device::Subscription subscription_;
+};
+
+boost::asio::awaitable<void> pause_for(std::chrono::milliseconds ms) {
+    boost::asio::steady_timer timer(co_await boost::asio::this_coro::executor, ms);
+    co_await timer.async_wait(boost::asio::use_awaitable);
+}
+
+// Resumes once `probe` holds, checking every 10 ms; false at the deadline.
+boost::asio::awaitable<bool> until(const std::function<bool()>& probe, std::chrono::milliseconds deadline) {
+    const auto end = Clock::now() + deadline;
+    while (!probe()) {
+        if (Clock::now() > end) co_return false;
+        co_await pause_for(10ms);
+    }
+    co_return true;
+}
+
+// Objects per bin by the simulator's truth, and placed rows per destination in the database.
+std::map<std::string, int> binned_in_truth(const nlohmann::json& truth) {
+    std::map<std::string, int> bins;
+    for (const auto& object : truth["objects"]) {
+        if (object["place"] == "bin") ++bins[object["location"].get<std::string>()];
+    }
+    return bins;
+}
+
+std::map<std::string, int> placed_in_store(store::Store& store) {
+    std::map<std::string, int> bins;
+    store::ObjectQuery query;
+    query.filter.outcome = store::Outcome::placed;
+    query.limit = 1000;
+    const auto page = store.query_objects(query);
+    EXPECT_TRUE(page.ok());
+    if (page) {
+        // Destinations are pose names; mode 2's "bucket_left" is the bin the table calls "left".
+        for (const auto& row : page->rows) {
+            const std::string_view destination = row.destination;
+            ++bins[std::string(destination.starts_with("bucket_") ? destination.substr(7) : destination)];
+        }
+    }
+    return bins;
+}
+
+std::array<double, 6> servo_positions(Stack& stack) {
+    const auto truth = stack.truth();
+    std::array<double, 6> positions{};
+    for (std::size_t ch = 0; ch < positions.size(); ++ch) positions[ch] = truth["servos"][ch]["position_us"].get<double>();
+    return positions;
+}
+
+// The arm holds still: no servo position changes over a quarter second of wall time.
+boost::asio::awaitable<bool> holds_still(Stack& stack) {
+    const auto before = servo_positions(stack);
+    co_await pause_for(250ms);
+    co_return servo_positions(stack) == before;
+}
+
+void set_unplugged(Stack& stack, bool unplugged) {
+    stack.sim().call([unplugged](sim::Simulator& s) {
+        s.set_unplugged(unplugged);
+        return 0;
+    });
+}
+
+constexpr std::array kPhases{JobPhase::measuring, JobPhase::picking, JobPhase::verifying, JobPhase::placing,
+                             JobPhase::returning};
+
+// One round: a job reaches `phase`, the cable comes out, goes back in.
+boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, JobPhase phase) {
+    auto started = stack.service().start_job(kSortForever);
+    CO_ASSERT(started.ok());
+    co_await stack.until_job([&](const JobSnapshot& s) { return s.phase == phase || is_final(s.state); });
+    const auto unplugged_at = Clock::now();
+    set_unplugged(stack, true);
+    const auto ended = co_await stack.service().wait_until_idle();
+    CO_ASSERT(ended.has_value());
+    EXPECT_EQ(ended->state, JobState::interrupted) << ended->message;
+    EXPECT_EQ(stack.store().get_job(ended->id)->status, store::JobStatus::interrupted);
+    const auto down = watch.entered(device::LinkState::disconnected, unplugged_at);
+    CO_ASSERT(down.has_value());
+    EXPECT_LT(*down - unplugged_at, 1s);
+
+    const auto plugged_at = Clock::now();
+    set_unplugged(stack, false);
+    CO_ASSERT(co_await until([&] { return watch.entered(device::LinkState::ready, plugged_at).has_value(); }, 5s));
+    EXPECT_LT(*watch.entered(device::LinkState::ready, plugged_at) - plugged_at, 1s);
+    EXPECT_TRUE(co_await holds_still(stack)) << "the arm moved after the reconnect with nobody asking";
+    EXPECT_FALSE(stack.service().busy());
+}
+
+TEST(JobFaults, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothing) {
+    constexpr int kRounds = 100;
+    Stack stack("fault-rounds.json");
+    stack.run(
+        [&]() -> boost::asio::awaitable<void> {
+            co_await stack.connect();
+            LinkWatch watch(stack.device());
+            for (int round = 0; round < kRounds; ++round) {
+                SCOPED_TRACE("round " + std::to_string(round));
+                co_await disconnect_round(stack, watch, kPhases[static_cast<std::size_t>(round) % kPhases.size()]);
+                if (::testing::Test::HasFailure()) co_return;
+            }
+            EXPECT_GE(stack.device().state().counters.disconnects, static_cast<std::uint64_t>(kRounds));
+            const auto truth = binned_in_truth(stack.truth());
+            EXPECT_EQ(placed_in_store(stack.store()), truth);
+            int placed = 0;
+            for (const auto& [bin, count] : truth) placed += count;
+            EXPECT_GT(placed, 0) << "some rounds must have placed an object before the cable came out";
+        },
+        std::chrono::seconds(600));
+}
+
+TEST(JobFaults, ABoardResetMidJobInterruptsItAndTheLinkResyncs) {
+    Stack stack("fault-rounds.json");
+    stack.run(
+        [&]() -> boost::asio::awaitable<void> {
+            co_await stack.connect();
+            const auto resets_before = stack.device().state().counters.resets;
+            auto started = stack.service().start_job(kSortForever);
+            CO_ASSERT(started.ok());
+            co_await stack.until_job([](const JobSnapshot& s) { return s.phase == JobPhase::placing; });
+            stack.sim().call([](sim::Simulator& s) {
+                s.reset_board();
+                return 0;
+            });
+            const auto ended = co_await stack.service().wait_until_idle();
+            CO_ASSERT(ended.has_value());
+            EXPECT_EQ(ended->state, JobState::interrupted) << ended->message;
+            EXPECT_TRUE(ended->message.starts_with("board_reset: ")) << ended->message;
+            CO_ASSERT((co_await stack.device().wait_ready(5000ms)).ok());
+            EXPECT_GT(stack.device().state().counters.resets, resets_before);
+            EXPECT_TRUE(co_await holds_still(stack)) << "the arm moved after the reset with nobody asking";
+            EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(stack.truth()));
+        },
+        std::chrono::seconds(90));
+}
+
+TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
+    constexpr int kObjects = 10;
+    Stack stack("fault-rounds.json");
+    stack.run(
+        [&]() -> boost::asio::awaitable<void> {
+            co_await stack.connect();
+            // About one byte in a thousand garbled and one in a thousand lost, both ways.
+            stack.sim().call([](sim::Simulator& s) {
+                s.set_line_faults(0.001, 0.001);
+                return 0;
+            });
+            const auto ended = co_await stack.run_job({SortMode::by_bucket, kObjects, std::nullopt});
+            stack.sim().call([](sim::Simulator& s) {
+                s.set_line_faults(0.0, 0.0);
+                return 0;
+            });
+            // Sorting goes on, or stops cleanly where the noise cost a command its every retry.
+            EXPECT_TRUE(ended.state == JobState::completed || ended.state == JobState::error ||
+                        ended.state == JobState::interrupted)
+                << to_string(ended.state) << ": " << ended.message;
+            const auto& counters = stack.device().state().counters;
+            EXPECT_GT(counters.bad_crc + counters.firmware_errors + counters.timeouts, 0u) << "the noise was noticed";
+            // No garbled command moved anything: every object sits where its class sends it.
+            const auto truth = stack.truth();
+            const auto& thresholds = stack.service().config().settings.thresholds;
+            for (const auto& object : truth["objects"]) {
+                if (object["place"] != "bin") continue;
+                const auto cls = testing::true_class(object["height_mm"].get<double>(), thresholds);
+                EXPECT_EQ(object["location"], cls == store::HeightClass::tall_object ? "right" : "left");
+            }
+            EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(truth));
+            EXPECT_LE(truth["peak_current_ma"].get<double>(), stack.arm().supply.budget_a * 1000);
+        },
+        std::chrono::seconds(240));
+}
+
+}  // namespace
+}  // namespace armd::sorting
