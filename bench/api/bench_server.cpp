@@ -100,7 +100,7 @@ int run(const Options& o) {
     const long hwm_kb = bench::vm_kb(armd.pid(), "VmHWM");
 
     std::cerr << o.jogs << " continuous jogs...\n";
-    const auto jogs = bench::jog_round_trips(armd.port(), armd.token(), o.jogs);
+    const auto jogs = bench::jog_times(armd.port(), armd.token(), o.jogs);
 
     std::printf("| %-44s | %-22s | %-10s | %-4s |\n", "figure", "measured", "goal", "");
     std::printf("|%s|%s|%s|%s|\n", std::string(46, '-').c_str(), std::string(24, '-').c_str(), std::string(12, '-').c_str(),
@@ -118,10 +118,13 @@ int run(const Options& o) {
     row("CPU, io_context thread, with clients, %", fixed(100 * loaded.main_thread, 1), "< 10", loaded.main_thread < 0.10);
     row("CPU, whole process (incl. simulator), %", fixed(100 * loaded.process, 1));
     row("CPU, idle before: thread / process, %", fixed(100 * idle.main_thread, 1) + " / " + fixed(100 * idle.process, 1));
-    const double jog_p99 = jogs ? percentile(*jogs, 0.99) : -1;
-    row("POST /api/jog/continuous round trip p50, ms", jogs ? fixed(percentile(*jogs, 0.5), 3) : "failed");
-    row("  p99 (bounds jog -> serial write), ms", jogs ? fixed(jog_p99, 3) : "failed", "< 1", jog_p99 >= 0 && jog_p99 < 1);
-    row("  jogs answered 200", jogs ? std::to_string(jogs->size()) + " of " + std::to_string(o.jogs) : "0");
+    const double wire_p99 = jogs ? percentile(jogs->serial_write_ms, 0.99) : -1;
+    row("jog request -> serial write p50, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 0.5), 3) : "failed");
+    row("  p99, ms", jogs ? fixed(wire_p99, 3) : "failed", "< 1", wire_p99 >= 0 && wire_p99 < 1);
+    row("  max, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 1.0), 3) : "failed");
+    row("POST /api/jog/continuous round trip p50, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.5), 3) : "failed");
+    row("  p99, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.99), 3) : "failed");
+    row("  jogs answered 200", jogs ? std::to_string(jogs->round_trip_ms.size()) + " of " + std::to_string(o.jogs) : "0");
     row("VmRSS after the WS run / VmHWM, MB", fixed(rss_kb / 1024.0, 1) + " / " + fixed(hwm_kb / 1024.0, 1), "< 20",
         rss_kb > 0 && rss_kb < 20 * 1024);
     return 0;

@@ -76,21 +76,24 @@ std::unique_ptr<Client> prepared_client(std::uint16_t port, const std::string& t
 
 }  // namespace
 
-std::optional<std::vector<double>> jog_round_trips(std::uint16_t port, const std::string& token, int count) {
+std::optional<JogTimes> jog_times(std::uint16_t port, const std::string& token, int count) {
     try {
         auto prepared = prepared_client(port, token);
         if (!prepared) return std::nullopt;
         Client& c = *prepared;
-        std::vector<double> trips;
+        JogTimes times;
         for (int i = 0; i < count; ++i) {
             const json jog{{"joint", "gripper"}, {"direction", i % 2 ? 1 : -1}};
             const auto start = std::chrono::steady_clock::now();
             const auto res = c.post("/api/jog/continuous", jog);
             const double elapsed = ms_since(start);
-            if (res.result() == http::status::ok) trips.push_back(elapsed);
+            if (res.result() == http::status::ok) {
+                times.round_trip_ms.push_back(elapsed);
+                times.serial_write_ms.push_back(json::parse(res.body()).at("serial_write_ms").get<double>());
+            }
             c.post("/api/jog/stop", json::object());
         }
-        return trips;
+        return times;
     } catch (const std::exception&) {
         return std::nullopt;
     }

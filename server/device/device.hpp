@@ -62,6 +62,9 @@ public:
     void stop();
 
     const DeviceState& state() const;
+    // When the latest command line was handed to the port (its write completed): for measuring
+    // the path from a request to the wire.
+    std::chrono::steady_clock::time_point last_line_written() const;
     Subscription subscribe(StateObserver observer);
 
     // Error codes: errors::timeout.

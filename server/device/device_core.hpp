@@ -40,6 +40,7 @@ public:
     void stop();
 
     const DeviceState& state() const { return state_; }
+    Clock::time_point last_line_written() const { return last_line_written_; }
     Subscription subscribe(StateObserver observer) { return publisher_.subscribe(std::move(observer)); }
 
     boost::asio::awaitable<CommandResult> command(std::string text, bool during_handshake = false);
@@ -114,6 +115,7 @@ private:
     arm::ArmConfig arm_;
     sensor::SensorModel sensor_;
     DeviceState state_;
+    Clock::time_point last_line_written_{};  // when the latest command line left for the port
     StatePublisher publisher_;
 
     bool running_ = false;

@@ -52,6 +52,8 @@ void DeviceCore::pump_writes(const std::shared_ptr<Session>& session) {
     session->writing = true;
     session->stream->async_write(asio::buffer(session->writes.front()), [self = shared_from_this(), session](auto ec) {
         session->writing = false;
+        // Real-time bytes go alone; a line ends with its terminator.
+        if (!ec && session->writes.front().ends_with('\n')) self->last_line_written_ = Clock::now();
         session->writes.pop_front();
         if (session != self->session_) return;
         if (ec) self->link_lost("write failed: " + ec.message());

@@ -146,6 +146,10 @@ Result<MotionStep> group_step(const MotionModel& model, const Waypoint& a, const
 
 Result<MotionPlan> plan_straight_line(const MotionModel& model, const ArmState& from,
                                       const arm::Pose& to) {
+    // The target's own reason comes first: a point out of reach must say so, not name the joint
+    // limit that some waypoint on the way to it happens to hit.
+    if (const auto end = arm::solve_ik(model.arm, to, from.q); !end.ok())
+        return make_error(end.error().code, "target " + mm(to.position_m) + ": " + end.error().message);
     const Line line{arm::grip_pose(model.arm.geometry, from.q), to};
     const auto waypoints = sample_line(model, from, line);
     if (!waypoints.ok()) return waypoints.error();

@@ -1,4 +1,5 @@
 // POST /api/jog, /api/jog/continuous, /api/jog/keepalive, /api/jog/stop, /api/jog/cartesian.
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -97,6 +98,7 @@ awaitable<api::Response> jog(Domain& d, api::RequestContext& ctx) {
 }
 
 awaitable<api::Response> jog_continuous(Domain& d, api::RequestContext& ctx) {
+    const auto received = std::chrono::steady_clock::now();
     auto body = body_object(ctx);
     if (!body) co_return domain_error(body.error());
     const auto joint = joint_field(**body);
@@ -110,7 +112,11 @@ awaitable<api::Response> jog_continuous(Domain& d, api::RequestContext& ctx) {
     if (speed <= 0) co_return bad_request(field_error("speed_deg_s", "must be positive"));
     if (auto started = co_await d.manual->start_continuous({*joint, static_cast<int>(*direction), speed}); !started)
         co_return domain_error(started.error());
-    co_return api::json_response({{"active", true}, {"deadman_ms", ManualMotion::kDeadman.count()}});
+    // From the parsed request to its move line's write to the port (the latest line written, so
+    // never less): the command path the bench holds to its goal.
+    const std::chrono::duration<double, std::milli> to_wire = d.device->last_line_written() - received;
+    co_return api::json_response(
+        {{"active", true}, {"deadman_ms", ManualMotion::kDeadman.count()}, {"serial_write_ms", to_wire.count()}});
 }
 
 api::Response keepalive(Domain& d) {

@@ -48,6 +48,10 @@ TEST_F(Motion, ContinuousJogStopsOnceKeepalivesStop) {
     ASSERT_TRUE(ws.read_topic("auth_ok"));
     const auto start = post("/api/jog/continuous", {{"joint", "base"}, {"direction", 1}, {"speed_deg_s", 5}});
     ASSERT_EQ(start.status, 200) << start.body;
+    // Its move line reached the port after the request arrived and before the answer left.
+    const double to_wire_ms = start.json()["serial_write_ms"].get<double>();
+    EXPECT_GE(to_wire_ms, 0.0);
+    EXPECT_LT(to_wire_ms, 5000.0);
     // Keepalives over both paths keep it going while the base turns.
     EXPECT_TRUE(eventually([&] {
         ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
@@ -90,9 +94,9 @@ TEST_F(Motion, CartesianJogMovesTheGripPoint) {
     ASSERT_EQ(reply.status, 200) << reply.body;
     EXPECT_NEAR(server().get("/api/status").json()["pose"]["z_mm"].get<double>(), 120, 1.5);
     const auto far = post("/api/jog/cartesian", {{"dx_mm", 600}});
-    // The straight line fails at its first waypoint the arm cannot take, whichever reason that is.
+    // The target's own reason, not whatever limit a waypoint on the way hits first.
     EXPECT_EQ(far.status, 422);
-    EXPECT_TRUE(far.code() == "out_of_reach" || far.code() == "joint_limit") << far.body;
+    EXPECT_EQ(far.code(), "out_of_reach") << far.body;
 }
 
 TEST_F(Motion, GripperOpensAndCloses) {

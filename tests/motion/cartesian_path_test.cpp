@@ -111,7 +111,7 @@ TEST(VerticalLine, IsRefusedWholeWhenTheLineLeavesTheArmsReach) {
                                          down_at(0.30, 0.0, 0.20));
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, "out_of_reach");
-    EXPECT_NE(plan.error().message.find("waypoint"), std::string::npos);
+    EXPECT_NE(plan.error().message.find("target"), std::string::npos);
 }
 
 TEST(VerticalLine, IsRefusedBelowTheWorkSurface) {
