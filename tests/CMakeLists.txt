@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One suite per component, in data-flow order.
-set(ARMD_TEST_SUITES common arm sensor firmware device sim motion store sorting api app browser)
+set(ARMD_TEST_SUITES common arm sensor firmware device sim motion store sorting api app browser reliability)
 foreach(suite IN LISTS ARMD_TEST_SUITES)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
         add_subdirectory(${suite})

@@ -2,10 +2,12 @@
 // every phase of the sort cycle (100 times), the board reset mid-job, and byte noise on the line
 // for a whole job. Each time: the job ends interrupted or cleanly, nothing moves until someone
 // acts, and the database holds exactly the objects the simulator's truth has in the bins.
+#include <algorithm>
 #include <array>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/this_coro.hpp>
 #include <boost/asio/use_awaitable.hpp>
+#include <cstdio>
 #include <map>
 
 #include "stack_fixture.hpp"
@@ -102,11 +104,17 @@ void set_unplugged(Stack& stack, bool unplugged) {
     });
 }
 
+// What the rounds saw, for docs/reliability.md (scripts/reliability reads the "figure:" lines).
+struct RoundFigures {
+    std::chrono::duration<double, std::milli> worst_down{0};
+    std::chrono::duration<double, std::milli> worst_up{0};
+};
+
 constexpr std::array kPhases{JobPhase::measuring, JobPhase::picking, JobPhase::verifying, JobPhase::placing,
                              JobPhase::returning};
 
 // One round: a job reaches `phase`, the cable comes out, goes back in.
-boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, JobPhase phase) {
+boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, JobPhase phase, RoundFigures& figures) {
     auto started = stack.service().start_job(kSortForever);
     CO_ASSERT(started.ok());
     co_await stack.until_job([&](const JobSnapshot& s) { return s.phase == phase || is_final(s.state); });
@@ -119,11 +127,14 @@ boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, Jo
     const auto down = watch.entered(device::LinkState::disconnected, unplugged_at);
     CO_ASSERT(down.has_value());
     EXPECT_LT(*down - unplugged_at, 1s);
+    figures.worst_down = std::max<std::chrono::duration<double, std::milli>>(figures.worst_down, *down - unplugged_at);
 
     const auto plugged_at = Clock::now();
     set_unplugged(stack, false);
     CO_ASSERT(co_await until([&] { return watch.entered(device::LinkState::ready, plugged_at).has_value(); }, 5s));
-    EXPECT_LT(*watch.entered(device::LinkState::ready, plugged_at) - plugged_at, 1s);
+    const auto up = *watch.entered(device::LinkState::ready, plugged_at) - plugged_at;
+    EXPECT_LT(up, 1s);
+    figures.worst_up = std::max<std::chrono::duration<double, std::milli>>(figures.worst_up, up);
     EXPECT_TRUE(co_await holds_still(stack)) << "the arm moved after the reconnect with nobody asking";
     EXPECT_FALSE(stack.service().busy());
 }
@@ -135,9 +146,11 @@ TEST(JobFaults, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothing) {
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
             LinkWatch watch(stack.device());
+            RoundFigures figures;
             for (int round = 0; round < kRounds; ++round) {
                 SCOPED_TRACE("round " + std::to_string(round));
-                co_await disconnect_round(stack, watch, kPhases[static_cast<std::size_t>(round) % kPhases.size()]);
+                co_await disconnect_round(stack, watch, kPhases[static_cast<std::size_t>(round) % kPhases.size()],
+                                          figures);
                 if (::testing::Test::HasFailure()) co_return;
             }
             EXPECT_GE(stack.device().state().counters.disconnects, static_cast<std::uint64_t>(kRounds));
@@ -146,6 +159,9 @@ TEST(JobFaults, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothing) {
             int placed = 0;
             for (const auto& [bin, count] : truth) placed += count;
             EXPECT_GT(placed, 0) << "some rounds must have placed an object before the cable came out";
+            std::printf("figure: disconnect_rounds %d\nfigure: disconnect_worst_down_ms %.1f\n"
+                        "figure: disconnect_worst_up_ms %.1f\nfigure: disconnect_objects_placed %d\n",
+                        kRounds, figures.worst_down.count(), figures.worst_up.count(), placed);
         },
         std::chrono::seconds(600));
 }
@@ -206,6 +222,13 @@ TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
                 EXPECT_EQ(object["location"], cls == store::HeightClass::tall_object ? "right" : "left");
             }
             EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(truth));
+            std::printf("figure: noise_board_minutes %.1f\nfigure: noise_objects_sorted %lld\n"
+                        "figure: noise_bad_crc %llu\nfigure: noise_resends %llu\nfigure: noise_timeouts %llu\n"
+                        "figure: noise_job_end %s\n",
+                        truth["time_s"].get<double>() / 60, static_cast<long long>(ended.sorted()),
+                        static_cast<unsigned long long>(counters.bad_crc),
+                        static_cast<unsigned long long>(counters.resends),
+                        static_cast<unsigned long long>(counters.timeouts), std::string(to_string(ended.state)).c_str());
             EXPECT_LE(truth["peak_current_ma"].get<double>(), stack.arm().supply.budget_a * 1000);
         },
         std::chrono::seconds(240));
