@@ -9,3 +9,15 @@ target_compile_definitions(bench_server PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>")
 add_dependencies(bench_server armd)
 armd_warnings(bench_server)
+
+# armd_soak: issue 8's soak load, 200 viewers, an operator jogging and sort jobs for 10 minutes.
+add_executable(armd_soak soak.cpp soak_operator.cpp soak_sorting.cpp soak_sampler.cpp soak_viewers.cpp
+    http_client.cpp ws_clients.cpp armd_process.cpp)
+target_link_libraries(armd_soak PRIVATE Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(armd_soak PRIVATE
+    ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARMD_BINARY="$<TARGET_FILE:armd>")
+# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
+target_compile_options(armd_soak PRIVATE -Wno-mismatched-new-delete)
+add_dependencies(armd_soak armd)
+armd_warnings(armd_soak)

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -44,17 +45,18 @@ fs::path make_temp_dir() {
 }
 
 // The child's stdout/stderr go to a log in the temp dir: the bench's own output stays a table.
-[[noreturn]] void exec_armd(const std::string& binary, const fs::path& dir, std::uint16_t port) {
+[[noreturn]] void exec_armd(const std::string& binary, const fs::path& dir, std::uint16_t port, const ArmdArgs& given) {
     const int log = ::open((dir / "armd.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     ::dup2(log, STDOUT_FILENO);
     ::dup2(log, STDERR_FILENO);
-    const std::string src = ARMD_SOURCE_DIR;
+    if (given.end_with_bench) ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     std::vector<std::string> args = {binary, "serve", "--sim",
                                      "--listen", "127.0.0.1:" + std::to_string(port),
                                      "--db", (dir / "armd.db").string(),
                                      "--config", (dir / "al5d.json").string(),
-                                     "--scenario", src + "/config/scenarios/default.json",
-                                     "--log-level", "warn"};
+                                     "--scenario", given.scenario.string(),
+                                     "--time-factor", std::to_string(given.time_factor),
+                                     "--log-level", given.log_level};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -97,11 +99,11 @@ long vm_kb(pid_t pid, const std::string& field) {
     return 0;
 }
 
-ArmdProcess::ArmdProcess(const std::string& binary) : dir_(make_temp_dir()), port_(free_port()) {
+ArmdProcess::ArmdProcess(const std::string& binary, const ArmdArgs& args) : dir_(make_temp_dir()), port_(free_port()) {
     // A copy: teaching and calibration save into the config file.
     fs::copy_file(fs::path(ARMD_SOURCE_DIR) / "config/al5d.json", dir_ / "al5d.json");
     pid_ = ::fork();
-    if (pid_ == 0) exec_armd(binary, dir_, port_);
+    if (pid_ == 0) exec_armd(binary, dir_, port_, args);
 }
 
 ArmdProcess::~ArmdProcess() {

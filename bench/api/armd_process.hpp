@@ -21,9 +21,19 @@ std::optional<double> cpu_seconds(pid_t pid, pid_t tid = 0);
 // A "Vm..." field of /proc/<pid>/status in kB (VmRSS, VmHWM); 0 if absent.
 long vm_kb(pid_t pid, const std::string& field);
 
+// What may differ between runs; the defaults are bench_server's.
+struct ArmdArgs {
+    std::filesystem::path scenario = std::filesystem::path(ARMD_SOURCE_DIR) / "config/scenarios/default.json";
+    double time_factor = 1.0;
+    std::string log_level = "warn";
+    // SIGTERM to armd when the bench dies without its destructors (killed, not thrown out of).
+    bool end_with_bench = false;
+};
+
 class ArmdProcess {
 public:
-    explicit ArmdProcess(const std::string& binary);
+    explicit ArmdProcess(const std::string& binary) : ArmdProcess(binary, ArmdArgs{}) {}
+    ArmdProcess(const std::string& binary, const ArmdArgs& args);
     ~ArmdProcess();
     ArmdProcess(const ArmdProcess&) = delete;
     ArmdProcess& operator=(const ArmdProcess&) = delete;
@@ -34,6 +44,7 @@ public:
     std::uint16_t port() const { return port_; }
     const std::string& token() const { return token_; }
     const std::filesystem::path& dir() const { return dir_; }
+    std::filesystem::path log_file() const { return dir_ / "armd.log"; }
 
 private:
     std::filesystem::path dir_;

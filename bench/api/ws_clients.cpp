@@ -1,5 +1,7 @@
 #include "ws_clients.hpp"
 
+#include "ws_subscribe.hpp"
+
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/detached.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -18,7 +20,7 @@ namespace beast = boost::beast;
 namespace websocket = beast::websocket;
 using asio::awaitable;
 using asio::use_awaitable;
-using Stream = websocket::stream<beast::tcp_stream>;
+using Stream = WsStream;
 
 namespace {
 
@@ -47,19 +49,9 @@ awaitable<bool> until_subscribed(Stream& ws) {
     }
 }
 
-// GCC 12 mis-handles temporaries in a co_await's full expression: every message is named first.
 awaitable<bool> authenticate_and_subscribe(Stream& ws, std::uint16_t port, const std::string& token) {
-    const asio::ip::tcp::endpoint server(asio::ip::make_address("127.0.0.1"), port);
-    co_await beast::get_lowest_layer(ws).async_connect(server, use_awaitable);
-    const std::string host = "127.0.0.1:" + std::to_string(port);
-    co_await ws.async_handshake(host, "/ws", use_awaitable);
-    const std::string auth = auth_message(token);
-    co_await ws.async_write(asio::buffer(auth), use_awaitable);
-    const auto answer = co_await read_json(ws);
-    if (answer.value("type", std::string()) != "auth_ok") co_return false;
-    const std::string subscribe = subscribe_message();
-    co_await ws.async_write(asio::buffer(subscribe), use_awaitable);
-    co_return co_await until_subscribed(ws);
+    std::string subscribe = subscribe_message();
+    co_return co_await connect_and_subscribe(ws, port, token, std::move(subscribe));
 }
 
 // Reads until the socket is closed under it by the deadline timer.
@@ -80,6 +72,20 @@ awaitable<void> client(std::shared_ptr<Stream> ws, std::uint16_t port, std::stri
 }
 
 }  // namespace
+
+// GCC 12 mis-handles temporaries in a co_await's full expression: every message is named first.
+awaitable<bool> connect_and_subscribe(Stream& ws, std::uint16_t port, std::string token, std::string subscribe) {
+    const asio::ip::tcp::endpoint server(asio::ip::make_address("127.0.0.1"), port);
+    co_await beast::get_lowest_layer(ws).async_connect(server, use_awaitable);
+    const std::string host = "127.0.0.1:" + std::to_string(port);
+    co_await ws.async_handshake(host, "/ws", use_awaitable);
+    const std::string auth = auth_message(token);
+    co_await ws.async_write(asio::buffer(auth), use_awaitable);
+    const auto answer = co_await read_json(ws);
+    if (answer.value("type", std::string()) != "auth_ok") co_return false;
+    co_await ws.async_write(asio::buffer(subscribe), use_awaitable);
+    co_return co_await until_subscribed(ws);
+}
 
 WsResult run_ws_clients(std::uint16_t port, const std::string& token, int clients, std::chrono::seconds duration) {
     asio::io_context io;

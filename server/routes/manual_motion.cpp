@@ -61,7 +61,7 @@ Result<motion::ArmState> ManualMotion::current() const {
 }
 
 Status ManualMotion::may_move() const {
-    if (d_.sorting->busy()) return make_error("job_running", "a job is running; pause or stop it first");
+    if (d_.sorting->busy()) return make_error("job_running", "a job is in progress (a paused one too: its moves are planned from where it left the arm); stop it first");
     if (signal_ || continuous_) return make_error("motion_running", "another manual move is running");
     if (auto fault = sorting::device_fault(d_.device->state())) return *fault;
     return Ok{};
