@@ -38,3 +38,6 @@ armd_fuzzer(fuzz_fw_line fw_line_fuzzer.cpp armd_fw_core)
 armd_fuzzer(fuzz_device_line device_line_fuzzer.cpp armd_device_codec)
 armd_fuzzer(fuzz_path_resolver path_resolver_fuzzer.cpp armd_api)
 armd_fuzzer(fuzz_request_body request_body_fuzzer.cpp armd_api)
+armd_fuzzer(fuzz_domain_body domain_body_fuzzer.cpp armd_routes)
+# The config the appliance ships with; the fuzzer loads a scratch copy of it.
+target_compile_definitions(fuzz_domain_body PRIVATE ARMD_FUZZ_CONFIG="${PROJECT_SOURCE_DIR}/config/al5d.json")

@@ -42,7 +42,8 @@ Result<int> integer(const nlohmann::json& section, const std::string& path, cons
 
 Status only_keys(const nlohmann::json& section, const std::string& path, std::initializer_list<const char*> keys) {
     if (!section.is_object()) return invalid(path, "must be an object");
-    for (const auto& [key, value] : section.items()) {
+    for (const auto& item : section.items()) {
+        const std::string& key = item.key();
         if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
             return invalid(path + "." + key, "unknown field");
     }

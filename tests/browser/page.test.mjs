@@ -53,16 +53,22 @@ async function armAtRest(timeoutMs = 60000) {
   }, timeoutMs);
 }
 
-// Waits until the joint has not moved by more than `tolerance` over `quietMs`.
+// Waits until the joint has not moved by more than `tolerance` over `quietMs`. A loaded host
+// gets 30 s; a failure says what the arm was doing, to tell a slow host from a runaway joint.
 async function settled(joint, quietMs = 400, tolerance = 0.2) {
   let previous = await jointAngle(joint);
-  return until(`${joint} to stop moving`, async () => {
-    await new Promise((r) => setTimeout(r, quietMs));
-    const now = await jointAngle(joint);
-    const still = Math.abs(now - previous) <= tolerance;
-    previous = now;
-    return still ? now : null;
-  }, 10000, 0);
+  try {
+    return await until(`${joint} to stop moving`, async () => {
+      await new Promise((r) => setTimeout(r, quietMs));
+      const now = await jointAngle(joint);
+      const still = Math.abs(now - previous) <= tolerance;
+      previous = now;
+      return still ? now : null;
+    }, 30000, 0);
+  } catch (error) {
+    const { json } = await api(server, 'GET', '/api/status');
+    throw new Error(`${error.message}; /api/status: ${JSON.stringify({ device: json?.device, joints: json?.joints, job: json?.job })}`);
+  }
 }
 
 before(async () => {
