@@ -32,6 +32,7 @@
 
 #include "api/builtin_routes.hpp"
 #include "api/request_pipeline.hpp"
+#include "route_paths.hpp"
 #include "api/server.hpp"
 #include "api/server_state.hpp"
 #include "arm/config_loader.hpp"
@@ -141,18 +142,6 @@ struct Appliance {
     std::vector<const api::Route*> with_body;
 };
 
-// "/api/jobs/{id}/stop" -> "/api/jobs/1/stop": any value reaches the handler, which validates it.
-std::string concrete_path(std::string_view pattern) {
-    std::string path;
-    bool in_param = false;
-    for (const char c : pattern) {
-        if (c == '{') in_param = true, path += '1';
-        else if (c == '}') in_param = false;
-        else if (!in_param) path += c;
-    }
-    return path;
-}
-
 std::optional<api::Response> answer(Appliance& app, api::RequestContext& ctx) {
     std::optional<api::Response> response;
     net::steady_timer deadline(app.io, kDeadline);
@@ -187,7 +176,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Appliance app(config());
     const api::Route& route = *app.with_body[(data[0] & 0x7F) % app.with_body.size()];
 
-    api::Request request{.method = route.method, .target = concrete_path(route.pattern),
+    api::Request request{.method = route.method, .target = armd::fuzz::concrete_path(route.pattern),
                          .headers = {{"x-api-key", kToken}, {"content-type", "application/json"}},
                          .body = body, .client_address = kClient};
     if (data[0] & 0x80) {

@@ -19,6 +19,7 @@
 
 #include "api/builtin_routes.hpp"
 #include "api/request_pipeline.hpp"
+#include "route_paths.hpp"
 #include "api/server_state.hpp"
 
 namespace {
@@ -58,18 +59,6 @@ void check_json_parsing(const std::string& body) {
     if (nlohmann::json::parse(value.dump()) != value) fail("JSON does not round-trip", body);
 }
 
-// "/api/jobs/{id}" -> "/api/jobs/1": any value reaches the handler, which validates it.
-std::string concrete_path(std::string_view pattern) {
-    std::string path;
-    bool in_param = false;
-    for (const char c : pattern) {
-        if (c == '{') in_param = true, path += '1';
-        else if (c == '}') in_param = false;
-        else if (!in_param) path += c;
-    }
-    return path;
-}
-
 Response run_pipeline(ServerState& state, RequestContext& ctx) {
     std::optional<Response> response;
     io().restart();
@@ -95,7 +84,7 @@ void check_route(std::uint8_t selector, const std::string& body) {
     if (with_body.empty()) return;
     const Route& route = *with_body[(selector & 0x7F) % with_body.size()];
 
-    Request request{.method = route.method, .target = concrete_path(route.pattern),
+    Request request{.method = route.method, .target = armd::fuzz::concrete_path(route.pattern),
                     .headers = {{"x-api-key", kToken}, {"content-type", "application/json"}},
                     .body = body, .client_address = kClient};
     if (selector & 0x80) {

@@ -23,6 +23,10 @@ struct Reply {
     std::string code() const;  // error.code, "" if none
 };
 
+// A loopback port nobody listens on right now; another process may take it before the server
+// under test does, which its failed start then reports.
+std::uint16_t free_loopback_port();
+
 // `source` picks the client's loopback address (the auth throttle counts per address).
 Reply http(std::uint16_t port, const std::string& method, const std::string& target, const Headers& headers = {},
            const std::string& body = {}, const std::string& source = "127.0.0.1");

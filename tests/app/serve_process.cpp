@@ -26,18 +26,6 @@ std::filesystem::path fresh_dir() {
     return dir;
 }
 
-std::uint16_t free_port() {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    socklen_t length = sizeof address;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-    ::close(fd);
-    return ntohs(address.sin_port);
-}
-
 // The first `api token: <hex>` line on the child's stdout.
 std::string read_token(int fd, std::chrono::seconds deadline) {
     std::string output;
@@ -68,7 +56,7 @@ bool eventually(const std::function<bool()>& probe, std::chrono::seconds deadlin
 }
 
 ServeProcess::ServeProcess(std::vector<std::string> extra_args, std::optional<std::filesystem::path> dir)
-    : dir_(dir ? *dir : fresh_dir()), port_(free_port()) {
+    : dir_(dir ? *dir : fresh_dir()), port_(free_loopback_port()) {
     start(std::move(extra_args));
 }
 

@@ -28,20 +28,6 @@ std::vector<std::string> armd_args(const ArmdSetup& s, std::uint16_t port) {
             "--time-factor", std::to_string(s.time_factor), "--log-level", "warn"};
 }
 
-// A port nobody listens on right now; another process may take it before armd does, which a
-// failed start then reports.
-std::uint16_t free_port() {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    socklen_t length = sizeof address;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-    ::close(fd);
-    return ntohs(address.sin_port);
-}
-
 std::filesystem::path token_file(const ArmdSetup& setup) { return std::filesystem::path(setup.db) += ".token"; }
 
 }  // namespace
@@ -67,7 +53,7 @@ nlohmann::json Armsim::truth() {
 }
 
 Armd::Armd(const ArmdSetup& setup)
-    : port_(free_port()), first_start_(!std::filesystem::exists(token_file(setup))),
+    : port_(armd::app::test::free_loopback_port()), first_start_(!std::filesystem::exists(token_file(setup))),
       process_(armd_args(setup, port_), setup.log) {
     const auto started = Clock::now();
     read_token(setup);
