@@ -1,6 +1,7 @@
 #pragma once
-// A way in to the simulated board from outside: a pty or a TCP port. Opening it is what resets
-// an Arduino (the USB adapter pulses DTR), so the simulator resets the board on `opened`.
+// A way in to the simulated board from outside: a pty or a TCP port. An Arduino resets when its
+// USB adapter's DTR line rises, which a port reports as `reset_pulse`; the simulator resets the
+// board then.
 #include <functional>
 #include <string>
 #include <string_view>
@@ -8,7 +9,7 @@
 namespace armd::sim {
 
 struct PortHandlers {
-    std::function<void()> opened;
+    std::function<void()> reset_pulse;
     std::function<void(std::string_view)> received;
     std::function<void()> closed;
 };

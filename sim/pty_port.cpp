@@ -16,12 +16,14 @@ constexpr auto kWatchPeriod = std::chrono::milliseconds(5);
 [[noreturn]] void fail(const char* what) { throw std::system_error(errno, std::generic_category(), what); }
 
 // Raw from the start: a client that has not yet set its own mode must not echo our banner back.
+// HUPCL on, as on a real serial port: DTR falls at the last close unless a client clears it.
 void make_raw(const std::string& slave) {
     const int fd = ::open(slave.c_str(), O_RDWR | O_NOCTTY);
     if (fd < 0) fail("open pty slave");
     termios tio{};
     ::tcgetattr(fd, &tio);
     ::cfmakeraw(&tio);
+    tio.c_cflag |= HUPCL;
     ::tcsetattr(fd, TCSANOW, &tio);
     ::close(fd);
 }
@@ -29,6 +31,12 @@ void make_raw(const std::string& slave) {
 bool slave_held(int master) {
     pollfd p{master, POLLIN, 0};
     return ::poll(&p, 1, 0) >= 0 && !(p.revents & POLLHUP);
+}
+
+// On Linux the master's termios calls act on the slave's settings, which outlive its close.
+bool hangs_up_on_close(int master) {
+    termios tio{};
+    return ::tcgetattr(master, &tio) != 0 || (tio.c_cflag & HUPCL) != 0;
 }
 
 }  // namespace
@@ -54,6 +62,7 @@ void PtyPort::create() {
     make_raw(slave_path_);
     master_.emplace(io_, master);
     master_->non_blocking(true);
+    dtr_ = false;
     ++generation_;
     if (link_) {
         std::error_code ignored;
@@ -82,7 +91,8 @@ void PtyPort::watch() {
         if (ec || generation != generation_) return;
         if (!open_ && slave_held(master_->native_handle())) {
             open_ = true;
-            if (handlers_.opened) handlers_.opened();
+            if (!dtr_ && handlers_.reset_pulse) handlers_.reset_pulse();
+            dtr_ = true;
             start_read();
         } else if (open_ && !slave_held(master_->native_handle())) {
             client_left();
@@ -106,6 +116,7 @@ void PtyPort::start_read() {
 
 void PtyPort::client_left() {
     open_ = false;
+    if (master_ && hangs_up_on_close(master_->native_handle())) dtr_ = false;
     // The line being written stays until its handler runs: the write still reads from it.
     writes_.erase(writing_ ? std::next(writes_.begin()) : writes_.begin(), writes_.end());
     if (handlers_.closed) handlers_.closed();

@@ -1,8 +1,12 @@
 #pragma once
 // The simulator's pseudo-terminal. A pty master cannot be told when its slave is opened, but
 // poll() reports POLLHUP while no process holds the slave: the port watches that to see a
-// client come (board reset, like DTR) and go. Unplugging closes the master, so the client reads
-// EIO at once; plugging back makes a new pty and moves the symlink to it.
+// client come and go. It models the DTR line of a USB serial adapter, which is what resets an
+// Arduino: the line rises when a client opens the port (the board resets) and falls when the
+// last client closes it, unless the client cleared HUPCL in the port's termios (`stty -hupcl`),
+// which the master reads as the slave's. A client that comes back to a port whose DTR stayed up
+// finds the board as it was. Unplugging closes the master, so the client reads EIO at once;
+// plugging back makes a new pty (DTR down) and moves the symlink to it.
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -47,6 +51,7 @@ private:
     bool writing_ = false;
     bool open_ = false;
     bool unplugged_ = false;
+    bool dtr_ = false;
     std::uint64_t generation_ = 0;  // handlers of a destroyed master are stale
 };
 

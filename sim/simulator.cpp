@@ -36,7 +36,7 @@ Simulator::Simulator(boost::asio::io_context& io, arm::ArmConfig arm, sensor::Se
     if (options_.pty) ports_.push_back(std::make_unique<PtyPort>(io_, options_.pty_link));
     if (options_.tcp_port) ports_.push_back(std::make_unique<TcpPort>(io_, *options_.tcp_port));
     for (auto& port : ports_) {
-        port->set_handlers({[this] { port_opened(); }, [this](std::string_view bytes) { from_host(bytes); }, {}});
+        port->set_handlers({[this] { reset_pulsed(); }, [this](std::string_view bytes) { from_host(bytes); }, {}});
     }
 }
 
@@ -111,7 +111,7 @@ void Simulator::from_host(std::string_view bytes) {
     board_->receive(faults_.apply(bytes), now_ms());
 }
 
-void Simulator::port_opened() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }
+void Simulator::reset_pulsed() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }
 
 void Simulator::reset_board() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }
 

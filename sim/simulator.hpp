@@ -65,7 +65,7 @@ private:
     void advance(std::uint64_t target_us);
     void to_host(std::string_view bytes);
     void from_host(std::string_view bytes);
-    void port_opened();
+    void reset_pulsed();
 
     boost::asio::io_context& io_;
     SimOptions options_;

@@ -20,7 +20,7 @@ void TcpPort::accept() {
             socket.set_option(tcp::no_delay(true));
             client_.emplace(std::move(socket));
             ++generation_;
-            if (handlers_.opened) handlers_.opened();
+            if (handlers_.reset_pulse) handlers_.reset_pulse();
             start_read();
         }
         accept();

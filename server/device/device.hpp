@@ -28,6 +28,8 @@ struct DeviceOptions {
     std::string url;  // serial port path, pty path or tcp://host:port
     BoardSettings settings;
     std::chrono::milliseconds banner_timeout = 3000ms;  // an Arduino's bootloader takes ~1-2 s
+    // No banner this soon after opening: the board may not have reset (DTR stayed up), so ask.
+    std::chrono::milliseconds banner_ask_after = 300ms;
     std::chrono::milliseconds command_timeout = 500ms;
     std::chrono::milliseconds heartbeat_interval = 200ms;
     std::chrono::milliseconds silence_timeout = 600ms;  // no valid line for this long: link lost

@@ -1,6 +1,7 @@
-// From an open port to a configured board: the banner (the board resets when the port opens),
-// the protocol check, then the settings, resent whole after every reset because the unsaved
-// ones ($K, $R, $P) are gone and the saved ones may have been changed by someone else.
+// From an open port to a configured board: the banner (sent at boot when the open reset the
+// board, asked for when it did not), the protocol check, then the settings, resent whole on
+// every connection because after a reset the unsaved ones ($K, $R, $P) are gone and the saved
+// ones may have been changed by someone else.
 #include <map>
 
 #include "device/device_core.hpp"
@@ -29,16 +30,17 @@ asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
     const auto session = session_;
     if (!session || !session->banner) co_return make_error(errors::link_down, "no session");
     const auto waiter = session->banner;
-    auto banner = co_await waiter->wait(Clock::now() + options_.banner_timeout);
+    auto banner = co_await waiter->wait(Clock::now() + options_.banner_ask_after);
     if (!banner && session_ == session) {
-        // No reset on open (a bridge without DTR, a board already running): ask for the banner.
+        // No reset on open (DTR stayed up since the last close, a bridge without DTR): ask. A
+        // board still in its bootloader ignores the question and sends its own banner.
         write("\x18", true);
         (void)co_await command("$I", true);
         banner = co_await waiter->wait(Clock::now() + options_.banner_timeout);
     }
     if (session_ == session) session->banner.reset();
     if (!banner) {
-        const auto waited_ms = std::to_string(2 * options_.banner_timeout.count());
+        const auto waited_ms = std::to_string((options_.banner_ask_after + options_.banner_timeout).count());
         co_return make_error("no_banner", "no ARMFW banner from " + session->stream->name() + " within " +
                                               waited_ms + " ms: is an armd board at 115200 baud on this port?");
     }

@@ -22,6 +22,7 @@ Result<std::unique_ptr<ByteStream>> open_pty(boost::asio::any_io_executor execut
     ::cfmakeraw(&tio);
     ::cfsetspeed(&tio, B115200);
     ::tcsetattr(fd, TCSANOW, &tio);
+    keep_dtr_on_close(fd);
     using Stream = boost::asio::posix::stream_descriptor;
     return std::unique_ptr<ByteStream>(std::make_unique<AsioByteStream<Stream>>(Stream(executor, fd), path));
 }

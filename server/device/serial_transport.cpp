@@ -57,6 +57,7 @@ Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor exe
     if (sp_get_port_handle(port.get(), &fd) != SP_OK) return sp_error(path, "handle");
     // Exclusive: a second opener (another armd, a terminal program) would steal replies.
     if (::ioctl(fd, TIOCEXCL) != 0) return make_error("open_failed", path + ": cannot get exclusive access");
+    if (!keep_dtr_on_close(fd)) return make_error("open_failed", path + ": cannot clear HUPCL");
     const int duplicate = ::dup(fd);
     if (duplicate < 0) return make_error("open_failed", path + ": dup failed");
     boost::asio::posix::stream_descriptor stream(executor, duplicate);

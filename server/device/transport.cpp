@@ -3,6 +3,7 @@
 #include <boost/asio/this_coro.hpp>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <termios.h>
 
 namespace armd::device {
 namespace {
@@ -16,6 +17,13 @@ bool is_pty_slave(const std::string& path) {
 }
 
 }  // namespace
+
+bool keep_dtr_on_close(int fd) {
+    termios tio{};
+    if (::tcgetattr(fd, &tio) != 0) return false;
+    tio.c_cflag &= ~static_cast<tcflag_t>(HUPCL);
+    return ::tcsetattr(fd, TCSANOW, &tio) == 0;
+}
 
 TransportKind transport_kind(const std::string& url) {
     if (url.starts_with("tcp://")) return TransportKind::tcp;

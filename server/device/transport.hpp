@@ -20,6 +20,12 @@ boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_transport(const
 // Which opener a URL goes to (a path is a pty when its device is a Unix98 pty slave).
 TransportKind transport_kind(const std::string& url);
 
+// Clears HUPCL, so DTR stays up when armd closes the port or dies: an Arduino resets when DTR
+// rises, and a board that reset on every reconnect would drop its servos limp, and what the
+// gripper holds, wherever the arm stands. Only the first open after the adapter appears resets
+// it. False when the descriptor's termios cannot be changed.
+bool keep_dtr_on_close(int fd);
+
 // Implementations, one file each.
 Result<std::unique_ptr<ByteStream>> open_pty(boost::asio::any_io_executor executor, const std::string& path);
 Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor executor, const std::string& path);

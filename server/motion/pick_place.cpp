@@ -71,6 +71,10 @@ Eigen::Vector3d raised(Eigen::Vector3d p, double dz_m) {
     return p;
 }
 
+arm::Pose above_release(const PlaceTarget& target) {
+    return gripper_down(raised(target.release_m, target.clearance_m), target.roll_rad);
+}
+
 }  // namespace
 
 Result<MotionPlan> plan_pick(const MotionModel& model, const ArmState& from,
@@ -95,19 +99,29 @@ Result<MotionPlan> plan_pick(const MotionModel& model, const ArmState& from,
     return std::move(b).result();
 }
 
+Result<MotionPlan> plan_lower(const MotionModel& model, const ArmState& from, const PlaceTarget& target) {
+    if (target.clearance_m < 0.0) return invalid_target("clearance must be >= 0");
+    PlanBuilder b(model, from);
+    b.joint_move_to("above release point", above_release(target), from.gripper_width_m)
+        .line_to("descent", gripper_down(target.release_m, target.roll_rad));
+    return std::move(b).result();
+}
+
+Result<MotionPlan> plan_let_go(const MotionModel& model, const ArmState& from, const PlaceTarget& target) {
+    if (target.clearance_m < 0.0) return invalid_target("clearance must be >= 0");
+    PlanBuilder b(model, from);
+    b.gripper_to("release", target.release_width_m).line_to("retreat", above_release(target));
+    return std::move(b).result();
+}
+
 Result<MotionPlan> plan_place(const MotionModel& model, const ArmState& from,
                               const PlaceTarget& target) {
-    if (target.clearance_m < 0.0) return invalid_target("clearance must be >= 0");
-    const arm::Pose above = gripper_down(raised(target.release_m, target.clearance_m),
-                                         target.roll_rad);
-    const arm::Pose release = gripper_down(target.release_m, target.roll_rad);
-
-    PlanBuilder b(model, from);
-    b.joint_move_to("above release point", above, from.gripper_width_m)
-        .line_to("descent", release)
-        .gripper_to("release", target.release_width_m)
-        .line_to("retreat", above);
-    return std::move(b).result();
+    auto plan = plan_lower(model, from, target);
+    if (!plan) return plan;
+    auto rest = plan_let_go(model, plan->end, target);
+    if (!rest) return rest;
+    append(*plan, std::move(*rest));
+    return plan;
 }
 
 }  // namespace armd::motion

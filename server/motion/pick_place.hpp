@@ -37,5 +37,9 @@ struct PlaceTarget {
 // (negative clearance), and those of plan_joint_move and plan_straight_line.
 Result<MotionPlan> plan_place(const MotionModel& model, const ArmState& from,
                               const PlaceTarget& target);
+// plan_place in its two halves, for a job that records the object between them, with the jaws
+// still closed at the release point: above it and straight down; then open and straight up.
+Result<MotionPlan> plan_lower(const MotionModel& model, const ArmState& from, const PlaceTarget& target);
+Result<MotionPlan> plan_let_go(const MotionModel& model, const ArmState& from, const PlaceTarget& target);
 
 }  // namespace armd::motion

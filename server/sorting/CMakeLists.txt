@@ -5,10 +5,12 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(armd_sorting STATIC
     baseline_calibration.cpp
+    carried_fate.cpp
     classifier.cpp
     config_fields.cpp
     destinations.cpp
     job.cpp
+    job_recovery.cpp
     job_runner.cpp
     job_signal.cpp
     json_sections.cpp

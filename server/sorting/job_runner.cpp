@@ -19,6 +19,12 @@ Error invalid_transition(JobState from, const char* to) {
 
 std::string describe(const Error& e) { return e.code + ": " + e.message; }
 
+std::array<double, 5> release_joints(const motion::ArmState& at) {
+    std::array<double, 5> q{};
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] = at.q[static_cast<Eigen::Index>(i)];
+    return q;
+}
+
 // A full placement area is the job's natural end for mode 3, not a fault; a lost link or a board
 // that restarted cut the job off rather than failing it.
 JobState final_state(const Error& e) {
@@ -112,6 +118,7 @@ awaitable<Status> JobRunner::safe_point() {
 }
 
 awaitable<Status> JobRunner::sort_objects() {
+    if (auto carried = co_await finish_carried(); !carried) co_return carried;
     if (auto ready = co_await cycle_.go_to_measure_pose(); !ready) co_return ready;
     std::optional<std::uint32_t> empty_since;
     for (;;) {
@@ -149,6 +156,8 @@ awaitable<Status> JobRunner::sort_objects() {
 awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::uint32_t started_ms) {
     auto destination = destinations_.next(object.height_class);
     if (!destination) co_return destination.error();
+    if (auto carry = store_.begin_carry(row_of(object, "", store::Outcome::placed, started_ms)); !carry)
+        co_return carry.error();
     set_phase(JobPhase::picking);
     if (auto picked = co_await cycle_.pick(object); !picked) co_return picked.error();
     set_phase(JobPhase::verifying);
@@ -156,21 +165,19 @@ awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::ui
     if (!cleared) co_return cleared.error();
     if (!*cleared) {
         // The jaws closed on nothing: recorded, never counted as sorted; the next look retries.
-        if (auto saved = record(object, "sorting_area", store::Outcome::dropped, started_ms); !saved)
-            co_return saved.error();
+        const auto row = row_of(object, "sorting_area", store::Outcome::dropped, started_ms);
+        auto id = store_.end_carry_with(row);
+        if (!id) co_return id.error();
+        published(row, *id);
         if (++failed_grasps_ >= ctx_.config.settings.grasp_attempts)
             co_return make_error("grasp_failed", "the object is still on the sorting area after " +
                                                      std::to_string(failed_grasps_) + " picks");
         co_return false;
     }
     failed_grasps_ = 0;
+    if (auto carrying = store_.mark_carrying(); !carrying) co_return carrying.error();
     set_phase(JobPhase::placing);
-    if (auto placed = co_await cycle_.place(*destination, object); !placed) co_return placed.error();
-    destinations_.fill(object.height_class);
-    // Recorded the moment it is released, so that a job cut off on the way back (link lost,
-    // board reset, a crash) still has the row of every object in a destination; the cycle time
-    // is completed once the arm is back.
-    auto id = record(object, destination->name, store::Outcome::placed, started_ms);
+    auto id = co_await place(*destination, row_of(object, destination->name, store::Outcome::placed, started_ms));
     if (!id) co_return id.error();
     set_phase(JobPhase::returning);
     if (auto back = co_await cycle_.return_to_measure_pose(); !back) co_return back.error();
@@ -178,12 +185,27 @@ awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::ui
     co_return true;
 }
 
+// Recorded at the release point with the jaws still closed, in the transaction that marks the
+// carry releasing: a job cut off before it leaves the object held and unrecorded, one cut off
+// after it leaves a record that says to open the jaws there (job_recovery.cpp).
+awaitable<Result<std::int64_t>> JobRunner::place(const Destination& destination, store::SortedObject row) {
+    if (auto lowered = co_await cycle_.lower(destination, row.height_m); !lowered) co_return lowered.error();
+    destinations_.fill(row.height_class);
+    row.time = now();
+    auto id = store_.record_release(row, release_joints(cycle_.arm_state()));
+    if (!id) co_return id.error();
+    published(row, *id);
+    if (auto released = co_await cycle_.let_go(destination, row.height_m); !released) co_return released.error();
+    if (auto ended = store_.end_carry(); !ended) co_return ended.error();
+    co_return *id;
+}
+
 double JobRunner::seconds_since(std::uint32_t started_ms) const {
     return static_cast<double>(ctx_.device.state().board_time_ms - started_ms) / 1000.0;
 }
 
-Result<std::int64_t> JobRunner::record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
-                         std::uint32_t started_ms) {
+store::SortedObject JobRunner::row_of(const ObjectReading& object, const std::string& destination,
+                                      store::Outcome outcome, std::uint32_t started_ms) const {
     store::SortedObject row;
     row.job_id = snapshot_.id;
     row.time = now();
@@ -196,13 +218,23 @@ Result<std::int64_t> JobRunner::record(const ObjectReading& object, const std::s
     row.destination = destination;
     row.cycle_time_s = seconds_since(started_ms);
     row.outcome = outcome;
+    return row;
+}
+
+Result<std::int64_t> JobRunner::record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+                         std::uint32_t started_ms) {
+    const auto row = row_of(object, destination, outcome, started_ms);
     auto id = store_.record_object(row);
     if (!id) return id.error();
-    row.id = *id;
+    published(row, *id);
+    return *id;
+}
+
+void JobRunner::published(store::SortedObject row, std::int64_t id) {
+    row.id = id;
     if (auto job = store_.get_job(snapshot_.id)) snapshot_.counts = job->counts;
     events_.object(row);
     events_.transition(snapshot_);
-    return row.id;
 }
 
 }  // namespace armd::sorting

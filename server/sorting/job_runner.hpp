@@ -1,7 +1,10 @@
 #pragma once
 // One job from start to end: the loop of the paper's programs (look, pick, check, place, come
 // back, record) with the job's state machine around it (job.hpp). Pauses and stops take effect at
-// safe points (the arm at the measure pose, nothing held); an abort at the next wakeup.
+// safe points (the arm at the measure pose, nothing held); an abort at the next wakeup. The object
+// in the jaws is kept in the store's carry record from the pick to the end of its release, and its
+// placed row is written at the release point before the jaws open, so a job cut off anywhere
+// leaves a record the next job finishes (docs/sorting.md, "An object in the jaws").
 #include <boost/asio/awaitable.hpp>
 #include <functional>
 
@@ -38,10 +41,21 @@ private:
     boost::asio::awaitable<Status> sort_objects();
     // One object from its reading to its row; false when the object is still on the area.
     boost::asio::awaitable<Result<bool>> sort_one(const ObjectReading& object, std::uint32_t started_ms);
+    // From the carry to its end at the destination; the placed row's id.
+    boost::asio::awaitable<Result<std::int64_t>> place(const Destination& destination, store::SortedObject row);
     boost::asio::awaitable<Status> safe_point();
-    // The object's row, its id, and the published event; cycle time up to now.
+    // An object's row as this job records it; cycle time up to now.
+    store::SortedObject row_of(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
+                               std::uint32_t started_ms) const;
+    // The row written, its id, and the published event.
     Result<std::int64_t> record(const ObjectReading& object, const std::string& destination, store::Outcome outcome,
                                 std::uint32_t started_ms);
+    void published(store::SortedObject row, std::int64_t id);
+    // Before the first look: what an earlier job left in the jaws (job_recovery.cpp).
+    boost::asio::awaitable<Status> finish_carried();
+    boost::asio::awaitable<Status> place_carried(const store::CarriedObject& carried);
+    boost::asio::awaitable<Status> release_carried(const store::CarriedObject& carried);
+    Status record_lost(const store::CarriedObject& carried);
     double seconds_since(std::uint32_t started_ms) const;
     void set_state(JobState state);
     void set_phase(JobPhase phase);

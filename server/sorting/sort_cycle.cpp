@@ -71,16 +71,21 @@ awaitable<Status> SortCycle::move_unknown_channels() {
     co_return co_await run(one_by_one(unknown), "first move of uncommanded servos");
 }
 
-awaitable<Status> SortCycle::go_to_measure_pose() {
-    if (auto fault = device_fault(ctx_.device.state())) co_return *fault;
-    if (auto first = co_await move_unknown_channels(); !first) co_return first;
+Status SortCycle::sync_with_device() {
     const auto& s = ctx_.device.state();
     for (int i = 0; i < arm::kJointCount; ++i) {
         if (!s.joint_rad[static_cast<std::size_t>(i)] || !s.gripper_width_m)
-            co_return make_error("position_unknown", "the device does not report every joint's position");
+            return make_error("position_unknown", "the device does not report every joint's position");
         state_.q[i] = *s.joint_rad[static_cast<std::size_t>(i)];
     }
     state_.gripper_width_m = *s.gripper_width_m;
+    return Ok{};
+}
+
+awaitable<Status> SortCycle::go_to_measure_pose() {
+    if (auto fault = device_fault(ctx_.device.state())) co_return *fault;
+    if (auto first = co_await move_unknown_channels(); !first) co_return first;
+    if (auto synced = sync_with_device(); !synced) co_return synced;
     if (auto home = co_await run(motion::plan_joint_move(ctx_.model, state_, pose_state(ctx_.config.poses.start)),
                                  "to the start pose");
         !home)
@@ -122,16 +127,16 @@ awaitable<Result<Look>> SortCycle::look() {
     co_return look;
 }
 
-double SortCycle::grasp_height(const ObjectReading& object) const {
+double SortCycle::grasp_height(double object_height_m) const {
     const auto& c = ctx_.config.settings.clearances;
-    return std::min(object.height_m, std::max(c.min_grasp_height_m, c.grasp_fraction * object.height_m));
+    return std::min(object_height_m, std::max(c.min_grasp_height_m, c.grasp_fraction * object_height_m));
 }
 
 awaitable<Status> SortCycle::pick(const ObjectReading& object) {
     const auto& c = ctx_.config.settings.clearances;
     Eigen::Vector3d top = sensor_hit(ctx_.model.arm, ctx_.config.poses.measure.q);
     top.z() += object.height_m;
-    const motion::PickTarget target{top, grasp_height(object), c.approach_m, c.grip_width_m, 0.0};
+    const motion::PickTarget target{top, grasp_height(object.height_m), c.approach_m, c.grip_width_m, 0.0};
     co_return co_await run(motion::plan_pick(ctx_.model, state_, target), "pick");
 }
 
@@ -145,14 +150,35 @@ awaitable<Result<bool>> SortCycle::area_cleared() {
     co_return !occupied(*reading, ctx_.config.settings.thresholds);
 }
 
-awaitable<Status> SortCycle::place(const Destination& destination, const ObjectReading& object) {
+motion::PlaceTarget SortCycle::place_target(const Destination& destination, double object_height_m) const {
     const auto& c = ctx_.config.settings.clearances;
     motion::PlaceTarget target{destination.point_m, 0.0, ctx_.model.arm.gripper.calibration.open_width_m, 0.0};
     if (destination.is_slot) {
-        target.release_m.z() = ctx_.model.arm.geometry.table_z_m + c.release_lift_m + grasp_height(object);
+        target.release_m.z() = ctx_.model.arm.geometry.table_z_m + c.release_lift_m + grasp_height(object_height_m);
         target.clearance_m = c.place_m;
     }
-    co_return co_await run(motion::plan_place(ctx_.model, state_, target), "place");
+    return target;
+}
+
+awaitable<Status> SortCycle::lower(const Destination& destination, double object_height_m) {
+    co_return co_await run(motion::plan_lower(ctx_.model, state_, place_target(destination, object_height_m)),
+                           "place");
+}
+
+awaitable<Status> SortCycle::let_go(const Destination& destination, double object_height_m) {
+    co_return co_await run(motion::plan_let_go(ctx_.model, state_, place_target(destination, object_height_m)),
+                           "release");
+}
+
+Destination SortCycle::sorting_area() const {
+    return {"sorting_area", sensor_hit(ctx_.model.arm, ctx_.config.poses.measure.q), true};
+}
+
+awaitable<Status> SortCycle::release_here(bool is_slot) {
+    motion::PlaceTarget target{arm::grip_pose(ctx_.model.arm.geometry, state_.q).position_m, 0.0,
+                               ctx_.model.arm.gripper.calibration.open_width_m, 0.0};
+    if (is_slot) target.clearance_m = ctx_.config.settings.clearances.place_m;
+    co_return co_await run(motion::plan_let_go(ctx_.model, state_, target), "release");
 }
 
 awaitable<Status> SortCycle::return_to_measure_pose() {

@@ -11,6 +11,7 @@
 #include "motion/arm_state.hpp"
 #include "motion/motion_model.hpp"
 #include "motion/motion_plan.hpp"
+#include "motion/pick_place.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/destinations.hpp"
 #include "sorting/job_signal.hpp"
@@ -56,15 +57,27 @@ public:
     boost::asio::awaitable<Status> pick(const ObjectReading& object);
     // Back at the measure pose: true when the area is empty, so the object came away.
     boost::asio::awaitable<Result<bool>> area_cleared();
-    boost::asio::awaitable<Status> place(const Destination& destination, const ObjectReading& object);
+    // Placing, in two halves so the job can record the object in between: down to the release
+    // point with the jaws still closed, then open and back up.
+    boost::asio::awaitable<Status> lower(const Destination& destination, double object_height_m);
+    boost::asio::awaitable<Status> let_go(const Destination& destination, double object_height_m);
     boost::asio::awaitable<Status> return_to_measure_pose();
+
+    // For an object found in the jaws when a job starts: where the arm stands, from the device.
+    Status sync_with_device();
+    // Where a held object goes back to: the sorting area's centre, as the sensor sees it.
+    Destination sorting_area() const;
+    // Opens the jaws where the arm stands, at a release point of a destination (slots are left
+    // straight up, buckets from the drop point itself).
+    boost::asio::awaitable<Status> release_here(bool is_slot);
 
     const motion::ArmState& arm_state() const { return state_; }
 
 private:
     boost::asio::awaitable<Status> run(Result<motion::MotionPlan> plan, const char* what);
     boost::asio::awaitable<Status> move_unknown_channels();
-    double grasp_height(const ObjectReading& object) const;
+    double grasp_height(double object_height_m) const;
+    motion::PlaceTarget place_target(const Destination& destination, double object_height_m) const;
     motion::ArmState pose_state(const TaughtPose& pose) const { return {pose.q, pose.gripper_width_m}; }
 
     SortContext ctx_;

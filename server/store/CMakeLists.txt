@@ -25,6 +25,7 @@ set(ARMD_MIGRATIONS_CPP ${CMAKE_CURRENT_BINARY_DIR}/bundled_migrations.cpp)
 configure_file(bundled_migrations.cpp.in ${ARMD_MIGRATIONS_CPP} @ONLY)
 
 add_library(armd_store
+    carried.cpp
     cells.cpp
     csv.cpp
     csv_export.cpp

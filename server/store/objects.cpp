@@ -42,7 +42,25 @@ Status check_job(Database& db, const SortedObject& object) {
     return Ok{};
 }
 
-// Within the caller's transaction.
+Result<std::vector<SortedObject>> select_page(Database& db, const ObjectQuery& query) {
+    SqlWhere where = where_clause(query.filter, query.order.field);
+    where.values.emplace_back(query.limit);
+    where.values.emplace_back(query.offset);
+    auto select = db.cached("SELECT " + std::string(object_columns) + " FROM objects" +
+                            where.clause + order_clause(query.order) + " LIMIT ? OFFSET ?");
+    if (!select) return select.error();
+    if (auto status = (*select)->bind_all(where.values); !status) return status.error();
+    std::vector<SortedObject> rows;
+    for (;;) {
+        auto row = (*select)->step();
+        if (!row) return row.error();
+        if (!*row) return rows;
+        rows.push_back(read_object(**select));
+    }
+}
+
+}  // namespace
+
 Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
     if (auto status = check_fields(object); !status) return status.error();
     if (auto status = check_job(db, object); !status) return status.error();
@@ -71,25 +89,6 @@ Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
     }
     return id;
 }
-
-Result<std::vector<SortedObject>> select_page(Database& db, const ObjectQuery& query) {
-    SqlWhere where = where_clause(query.filter, query.order.field);
-    where.values.emplace_back(query.limit);
-    where.values.emplace_back(query.offset);
-    auto select = db.cached("SELECT " + std::string(object_columns) + " FROM objects" +
-                            where.clause + order_clause(query.order) + " LIMIT ? OFFSET ?");
-    if (!select) return select.error();
-    if (auto status = (*select)->bind_all(where.values); !status) return status.error();
-    std::vector<SortedObject> rows;
-    for (;;) {
-        auto row = (*select)->step();
-        if (!row) return row.error();
-        if (!*row) return rows;
-        rows.push_back(read_object(**select));
-    }
-}
-
-}  // namespace
 
 Result<std::int64_t> record_object(Database& db, const SortedObject& object) {
     auto transaction = Transaction::begin(db);

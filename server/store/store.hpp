@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "common/result.hpp"
+#include "store/carried.hpp"
 #include "store/csv_export.hpp"
 #include "store/database.hpp"
 #include "store/filter.hpp"
@@ -38,6 +39,16 @@ public:
     Status record_objects(std::span<const SortedObject> objects);
     Status set_cycle_time(std::int64_t object_id, double cycle_time_s);
     Result<ObjectPage> query_objects(const ObjectQuery& query);
+
+    // The object in the gripper (store/carried.hpp).
+    Status begin_carry(const SortedObject& measured) { return store::begin_carry(db_, measured); }
+    Status mark_carrying() { return store::mark_carrying(db_); }
+    Result<std::int64_t> record_release(const SortedObject& placed, const std::array<double, 5>& release_joints_rad) {
+        return store::record_release(db_, placed, release_joints_rad);
+    }
+    Result<std::int64_t> end_carry_with(const SortedObject& row) { return store::end_carry_with(db_, row); }
+    Status end_carry() { return store::end_carry(db_); }
+    Result<std::optional<CarriedObject>> carried_object() { return store::carried_object(db_); }
     Result<Statistics> statistics(const ObjectFilter& filter, double bin_width_m);
     Status export_csv(const ObjectFilter& filter, const Ordering& ordering, const CsvSink& sink,
                       std::size_t chunk_bytes = default_csv_chunk_bytes);

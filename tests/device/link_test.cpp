@@ -1,6 +1,8 @@
 // The device layer against armsim's firmware core through a real pty (and TCP), time factor 10.
 #include <boost/asio/detached.hpp>
+#include <fcntl.h>
 #include <pty.h>
+#include <termios.h>
 
 #include "link_rig.hpp"
 
@@ -155,6 +157,55 @@ TEST(Link, UnplugDisconnectsWithinASecondAndReconnectsWithoutReplay) {
         const auto truth = rig.sim.truth();
         EXPECT_EQ(truth["servos"][0]["commanded_us"].get<double>(), 0.0) << std::string_view("nothing replayed after reconnect");
         EXPECT_GE(rig.device.state().counters.disconnects, 1u);
+    });
+}
+
+asio::awaitable<void> pause_for(std::chrono::milliseconds wall) {
+    asio::steady_timer timer(co_await asio::this_coro::executor, wall);
+    co_await timer.async_wait(asio::use_awaitable);
+}
+
+// Another program on the port: it opens it, sets HUPCL, and closes it after a while (long enough
+// for the simulator, which polls the pty, to see it come and go).
+asio::awaitable<void> open_with_hangup(const std::filesystem::path& link) {
+    const int fd = ::open(link.c_str(), O_RDWR | O_NOCTTY);
+    EXPECT_GE(fd, 0);
+    termios tio{};
+    ::tcgetattr(fd, &tio);
+    tio.c_cflag |= HUPCL;
+    ::tcsetattr(fd, TCSANOW, &tio);
+    co_await pause_for(100ms);
+    ::close(fd);
+}
+
+// armd clears HUPCL, so DTR stays up when it closes the port or dies: the next armd finds the
+// board as the last one left it, servos powered where they were (an Arduino resets on a rising
+// DTR). A program that leaves HUPCL set drops DTR on close, and the next open resets the board.
+TEST(Link, ANewConnectionFindsTheBoardAsTheLastOneLeftItUnlessDtrFell) {
+    LinkRig rig;
+    rig.run([&]() -> asio::awaitable<void> {
+        co_await rig.ready();
+        CO_ASSERT_TRUE((co_await rig.device.move(group(0, 1700, 1, 1600), 0ms)).ok());
+        rig.device.stop();
+        co_await pause_for(100ms);  // the simulator sees the port closed
+        Device next(rig.io.get_executor(), test_options(rig.link_path.string()), shipped_arm(), shipped_sensor());
+        next.start();
+        const auto ready = co_await next.wait_ready(10s);
+        CO_ASSERT_TRUE(ready.ok(), ready.error().message);
+        EXPECT_EQ(next.state().pulses_us[0], 1700);
+        EXPECT_EQ(next.state().pulses_us[1], 1600);
+        EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), 1700, 0.5);
+        next.stop();
+        co_await pause_for(100ms);
+        co_await open_with_hangup(rig.link_path);
+        co_await pause_for(100ms);
+        Device after_hangup(rig.io.get_executor(), test_options(rig.link_path.string()), shipped_arm(), shipped_sensor());
+        after_hangup.start();
+        const auto again = co_await after_hangup.wait_ready(10s);
+        CO_ASSERT_TRUE(again.ok(), again.error().message);
+        EXPECT_EQ(after_hangup.state().pulses_us[0], 0) << std::string_view("the board reset: every servo limp");
+        EXPECT_EQ(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), 0.0);
+        after_hangup.stop();
     });
 }
 

@@ -2,16 +2,15 @@
 // PRAGMA integrity_check and agrees with the simulator's ground truth, which armsim keeps across
 // the kills because it is a process of its own.
 //
-// The invariant, per world (one armsim run) and checked after every kill: the `placed` rows of
-// the jobs run against it map one to one, in order, onto the objects in its bins (reconcile()):
-// no object is recorded twice, none is recorded that is not in a bin. An object in a bin may lack
-// its row only if it is the object in hand at one of this world's kills (object_in_hand()), at
-// most one per kill. A cycle writes the row when the place plan has ended, i.e. once a status
-// report shows the gripper's opening ramp finished (sort_one in server/sorting/job_runner.cpp),
-// while the object drops as soon as the jaws open past its width: a kill in between leaves it
-// in the bin without a row. And an object still in the jaws falls wherever the arm stands when
-// the next armd opens the port (the board resets and the gripper goes limp), which may be above
-// a bin. Every other object in a bin has exactly one row.
+// The invariant, per world (one armsim run) and checked after every kill, once the arm is still:
+// the `placed` rows of the jobs run against it map one to one, in order, onto the objects in its
+// bins (reconcile()), with one exception that the next job resolves: an object still in the jaws
+// at its release point whose row is already written (carry phase releasing), which the next job
+// lets go there. Nothing else may be in a bin without a row or have a row without being in a bin,
+// and an object in the jaws always has its carry record. This holds because armd keeps DTR up,
+// so the restarted armd finds the board as the kill left it (servos powered, the object held),
+// and because a job writes the placed row at the release point before the jaws open, in the
+// transaction that marks the carry releasing (server/sorting/job_runner.cpp, job_recovery.cpp).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -49,16 +48,16 @@ constexpr double kTimeFactor = 10;
 // `step`, after a random 0..max_ms more. The bounds are about each step's wall time at
 // kTimeFactor, so that the kills spread over the whole step; `measuring` includes waiting for the
 // feeder. The last target aims at the row's write instead: its few milliseconds count from the
-// jaws letting go of the object, seen in the truth, and armd inserts the row once the board
-// reports the gripper open, about 3 ms later.
+// placed object's event, which armd publishes right after the row's commit and just before it
+// tells the jaws to open.
 struct KillTarget {
     const char* step;
     int max_ms;
-    bool from_release = false;
+    bool from_record = false;
 };
 constexpr std::array kTargets{KillTarget{"starting", 60},  KillTarget{"measuring", 320},
                               KillTarget{"picking", 80},   KillTarget{"verifying", 50},
-                              KillTarget{"placing", 60},   KillTarget{"placing", 6, true}};
+                              KillTarget{"placing", 60},   KillTarget{"placing", 3, true}};
 // A kill this soon after the killed job's last row was taken to be written counts as one that
 // came close to the write, in the figures.
 constexpr std::int64_t kJustAfterWriteUs = 5000;
@@ -73,7 +72,7 @@ struct Kill {
 struct KillPlan {
     std::string step;
     int sorted_first = 0;
-    bool from_release = false;
+    bool from_record = false;
     std::chrono::milliseconds delay{0};
 };
 
@@ -124,13 +123,6 @@ std::string tail(const std::filesystem::path& file, std::size_t lines) {
     return out;
 }
 
-// A world's placed objects without a row, by how they came to be: released before the kill, or in
-// the jaws at it (they fell into a bin when the next armd reset the board).
-struct Unrecorded {
-    int released = 0;
-    int held = 0;
-};
-
 struct Figures {
     int rounds = 0;
     int worlds = 0;
@@ -140,7 +132,8 @@ struct Figures {
     int kills_just_after_a_write = 0;
     std::optional<std::int64_t> closest_after_write_us;
     std::map<std::string, int> kills_by_step;
-    std::vector<Unrecorded> unrecorded_per_world;
+    std::map<std::string, int> carry_phase_at_kill;  // "none" when nothing was carried
+    int held_at_release_with_row = 0;  // the one exception to rows = bins, resolved by the next job
     std::int64_t placed_rows = 0;
     std::int64_t dropped_rows = 0;
     std::chrono::milliseconds slowest_start{0};
@@ -150,7 +143,6 @@ struct Figures {
 struct World {
     std::unique_ptr<Armsim> sim;
     std::set<std::int64_t> jobs;
-    std::map<int, InHand> in_hand;  // the objects in hand at this world's kills, by id
     bool stuck = false;
 };
 
@@ -165,13 +157,13 @@ protected:
     std::int64_t start_job(const Armd& armd);
     KillPlan plan_kill(int n);
     Kill kill_as_planned(const KillPlan& plan, app::test::WebSocket& ws, Armd& armd, std::int64_t job);
-    void wait_for_release(Clock::time_point deadline);
     json settle(const json& at_kill);
-    void note_kill(const Kill& kill, const json& at_kill, const json& settled);
+    void note_kill(const Kill& kill, const json& at_kill, const json& settled, const History& history);
     void note_write_gap(const History& history, std::int64_t job, const Kill& kill);
     void check_history(int n, const History& history, const json& settled);
     void check_jobs(const History& history);
     void check_rows(int n, const History& history, const json& settled);
+    void check_jaws(int n, const History& history, const json& settled);
     void print_figures(const History& history, std::chrono::seconds took);
 
     std::filesystem::path dir_ = fresh_dir();
@@ -205,7 +197,6 @@ void KillDuringSorting::start_world() {
     const auto link = dir_ / ("arm-" + std::to_string(figures_.worlds++));
     world_.sim = std::make_unique<Armsim>(ARMD_RELIABILITY_DIR "/scenarios/crash.json", link, kTimeFactor,
                                           dir_ / "armsim.log");
-    figures_.unrecorded_per_world.emplace_back();
 }
 
 ArmdSetup KillDuringSorting::armd_setup() const {
@@ -225,49 +216,46 @@ void subscribe_jobs(app::test::WebSocket& ws, const Armd& armd) {
     require(ws.connect(armd.port(), armd.origin()), "no WebSocket to armd");
     ws.send({{"type", "auth"}, {"token", armd.token()}});
     require(ws.read_topic("auth_ok").has_value(), "the WebSocket was not authenticated");
-    ws.send({{"type", "subscribe"}, {"topics", {"job"}}});
-    require(ws.read_topic("subscribed").has_value(), "the job topic was not subscribed");
+    ws.send({{"type", "subscribe"}, {"topics", {"job", "object"}}});
+    require(ws.read_topic("subscribed").has_value(), "the job and object topics were not subscribed");
 }
 
 KillPlan KillDuringSorting::plan_kill(int n) {
     const KillTarget& target = kTargets[static_cast<std::size_t>(n) % kTargets.size()];
     const bool first_step = std::string(target.step) == "starting";
-    return {target.step, first_step ? 0 : std::uniform_int_distribution(0, kMaxSortedFirst)(rng_), target.from_release,
+    return {target.step, first_step ? 0 : std::uniform_int_distribution(0, kMaxSortedFirst)(rng_), target.from_record,
             std::chrono::milliseconds(std::uniform_int_distribution(0, target.max_ms)(rng_))};
 }
 
-// Follows the job's transitions until the plan's moment and kills armd there.
+// Follows the job's transitions (and its placed objects, for a kill aimed at a row's write) until
+// the plan's moment and kills armd there.
 Kill KillDuringSorting::kill_as_planned(const KillPlan& plan, app::test::WebSocket& ws, Armd& armd,
                                         std::int64_t job) {
     const auto give_up = Clock::now() + 30s;
     std::string step = "starting";
+    std::int64_t sorted = 0;
     auto kill_at = step == plan.step ? Clock::now() + plan.delay : Clock::time_point::max();
     for (auto end = std::min(kill_at, give_up); Clock::now() < end; end = std::min(kill_at, give_up)) {
         const auto message = ws.read(std::chrono::ceil<std::chrono::milliseconds>(end - Clock::now()));
         require(message || Clock::now() >= end, "the WebSocket closed while the job ran");
-        if (!message || message->value("topic", "") != "job" || (*message)["data"]["id"] != job) continue;
+        if (!message || kill_at != Clock::time_point::max()) continue;
         const json& data = (*message)["data"];
-        require(data["status"] == "running", "the job ended before the kill: " + data.dump());
-        step = data["step"];
-        if (kill_at == Clock::time_point::max() && step == plan.step && data["counts"]["sorted"] >= plan.sorted_first) {
-            if (plan.from_release) wait_for_release(give_up);
+        const std::string topic = message->value("topic", "");
+        if (topic == "object" && plan.from_record && data["job_id"] == job && data["outcome"] == "placed" &&
+            step == plan.step && sorted >= plan.sorted_first) {
             kill_at = Clock::now() + plan.delay;
         }
+        if (topic != "job" || data["id"] != job) continue;
+        require(data["status"] == "running", "the job ended before the kill: " + data.dump());
+        step = data["step"];
+        sorted = data["counts"]["sorted"];
+        if (!plan.from_record && step == plan.step && sorted >= plan.sorted_first) kill_at = Clock::now() + plan.delay;
     }
     require(kill_at <= give_up, "the job never reached the step " + plan.step + " after " +
                                     std::to_string(plan.sorted_first) + " objects");
     const auto at = std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
     armd.kill();
     return {step, at.time_since_epoch().count()};
-}
-
-// Until the jaws have let go of the object they carry.
-void KillDuringSorting::wait_for_release(Clock::time_point deadline) {
-    while (Clock::now() < deadline) {
-        if (world_.sim->truth()["held"].is_null()) return;
-        std::this_thread::sleep_for(1ms);  // a poll interval: armsim pushes no event when an object drops
-    }
-    throw std::runtime_error("the jaws never let go of the object");
 }
 
 // The truth once the arm is still: after the kill the board finishes the move it was given (or its
@@ -283,12 +271,13 @@ json KillDuringSorting::settle(const json& at_kill) {
     throw std::runtime_error("the arm was still moving 10 s after the kill");
 }
 
-void KillDuringSorting::note_kill(const Kill& kill, const json& at_kill, const json& settled) {
+void KillDuringSorting::note_kill(const Kill& kill, const json& at_kill, const json& settled,
+                                  const History& history) {
     ++figures_.rounds;
     ++figures_.kills_by_step[kill.step];
+    ++figures_.carry_phase_at_kill[history.carried ? history.carried->phase : "none"];
     figures_.kills_while_moving += positions(at_kill) != positions(settled);
     figures_.kills_holding += !at_kill["held"].is_null();
-    if (const auto object = object_in_hand(at_kill, settled, kill.step)) world_.in_hand[object->id] = *object;
 }
 
 // How close the kill came after the killed job's last write: the row's time is taken just before
@@ -313,8 +302,8 @@ void KillDuringSorting::run_round(int n) {
     const Kill kill = kill_as_planned(plan_kill(n), ws, armd, job);
     const json at_kill = world_.sim->truth();
     const json settled = settle(at_kill);
-    note_kill(kill, at_kill, settled);
     const History history = read_history(dir_ / "armd.db");
+    note_kill(kill, at_kill, settled, history);
     check_history(n, history, settled);
     note_write_gap(history, job, kill);
     world_.stuck = world_is_stuck(settled, scenario_);
@@ -326,6 +315,7 @@ void KillDuringSorting::check_history(int n, const History& history, const json&
     EXPECT_EQ(counts_mismatch(history), "") << "round " << n;
     ASSERT_NO_FATAL_FAILURE(check_jobs(history)) << "round " << n;
     check_rows(n, history, settled);
+    check_jaws(n, history, settled);
 }
 
 // Every job but the newest was cut off by a kill and the next start marked it interrupted.
@@ -336,11 +326,32 @@ void KillDuringSorting::check_jobs(const History& history) {
     EXPECT_EQ(history.jobs.back().status, "running") << "job " << history.jobs.back().id;
 }
 
+std::optional<int> held_object(const json& truth) {
+    if (truth["held"].is_null()) return std::nullopt;
+    return truth["held"].get<int>();
+}
+
+double height_of(const json& truth, int id) {
+    for (const auto& o : truth["objects"]) {
+        if (o["id"] == id) return o["height_mm"];
+    }
+    throw std::runtime_error("no object " + std::to_string(id) + " in the truth");
+}
+
 void KillDuringSorting::check_rows(int n, const History& history, const json& settled) {
+    const auto held = held_object(settled);
+    const bool row_of_held = held && history.carried && history.carried->placed_id;
     std::vector<ObjectRow> placed_rows;
     for (const auto& row : history.objects) {
-        if (world_.jobs.contains(row.job_id) && row.outcome == "placed") placed_rows.push_back(row);
+        if (!world_.jobs.contains(row.job_id) || row.outcome != "placed") continue;
+        if (row_of_held && row.id == *history.carried->placed_id) {
+            EXPECT_NEAR(row.height_mm, height_of(settled, *held), kHeightToleranceMm)
+                << "round " << n << ": the carry's placed row is not the held object's";
+            continue;
+        }
+        placed_rows.push_back(row);
     }
+    figures_.held_at_release_with_row += row_of_held;
     const auto placed = bin_objects(settled);
     const Reconciliation r = reconcile(placed_rows, placed);
     const auto context = [&] {
@@ -355,14 +366,18 @@ void KillDuringSorting::check_rows(int n, const History& history, const json& se
     };
     EXPECT_TRUE(r.unmatched.empty()) << "rows without a placed object of their own (recorded twice, or never placed): "
                                      << json(r.unmatched).dump() << "\n" << context();
-    Unrecorded& unrecorded = figures_.unrecorded_per_world.back() = {};
-    for (const int id : r.unrecorded) {
-        const auto in_hand = world_.in_hand.find(id);
-        const bool allowed = in_hand != world_.in_hand.end();
-        EXPECT_TRUE(allowed) << "object " << id << " is in a bin without a row, and was not in hand at a kill\n"
-                             << context();
-        if (allowed) ++(in_hand->second.held ? unrecorded.held : unrecorded.released);
-    }
+    EXPECT_TRUE(r.unrecorded.empty()) << "objects in a bin without a row: " << json(r.unrecorded).dump() << "\n"
+                                      << context();
+}
+
+// Whatever the jaws hold at rest is the object of the carry record, so the next job knows of it.
+void KillDuringSorting::check_jaws(int n, const History& history, const json& settled) {
+    const auto held = held_object(settled);
+    if (!held) return;
+    ASSERT_TRUE(history.carried.has_value()) << "round " << n << ": object " << *held
+                                             << " is in the jaws without a carry record";
+    EXPECT_NEAR(history.carried->height_mm, height_of(settled, *held), kHeightToleranceMm)
+        << "round " << n << ": the carry record is not the held object's";
 }
 
 void KillDuringSorting::print_figures(const History& history, std::chrono::seconds took) {
@@ -370,31 +385,27 @@ void KillDuringSorting::print_figures(const History& history, std::chrono::secon
         figures_.placed_rows += row.outcome == "placed";
         figures_.dropped_rows += row.outcome == "dropped";
     }
-    Unrecorded total;
-    for (const auto& u : figures_.unrecorded_per_world) {
-        total.released += u.released;
-        total.held += u.held;
-    }
     std::string steps;
     for (const auto& [step, count] : figures_.kills_by_step) steps += " " + step + "=" + std::to_string(count);
+    std::string phases;
+    for (const auto& [phase, count] : figures_.carry_phase_at_kill) phases += " " + phase + "=" + std::to_string(count);
     std::printf("crash test figures: rounds %d, worlds (armsim runs) %d, wall %lld s\n"
                 "  kills by last published step:%s\n"
+                "  carry record at the kill:%s\n"
                 "  kills with a servo moving %d, with an object in the jaws %d\n"
-                "  rows placed %lld, dropped %lld\n"
-                "  objects in a bin without a row: %d released before the kill, %d in the jaws at it\n"
+                "  rows placed %lld, dropped %lld; objects in a bin without a row 0, rows without an object 0\n"
+                "  held at the release point with the row written (let go by the next job) %d\n"
                 "  kills less than %lld ms after the killed job's last row was written %d (closest %.3f ms)\n"
                 "  integrity_check ok %d of %d; slowest armd start to link ready %lld ms\n",
-                figures_.rounds, figures_.worlds, static_cast<long long>(took.count()), steps.c_str(),
+                figures_.rounds, figures_.worlds, static_cast<long long>(took.count()), steps.c_str(), phases.c_str(),
                 figures_.kills_while_moving, figures_.kills_holding, static_cast<long long>(figures_.placed_rows),
-                static_cast<long long>(figures_.dropped_rows), total.released, total.held,
+                static_cast<long long>(figures_.dropped_rows), figures_.held_at_release_with_row,
                 static_cast<long long>(kJustAfterWriteUs / 1000), figures_.kills_just_after_a_write,
                 static_cast<double>(figures_.closest_after_write_us.value_or(-1)) / 1000, figures_.integrity_ok,
-                figures_.rounds,
-                static_cast<long long>(figures_.slowest_start.count()));
+                figures_.rounds, static_cast<long long>(figures_.slowest_start.count()));
     RecordProperty("rounds", figures_.rounds);
     RecordProperty("rows_placed", static_cast<int>(figures_.placed_rows));
-    RecordProperty("released_without_row", total.released);
-    RecordProperty("held_without_row", total.held);
+    RecordProperty("held_at_release_with_row", figures_.held_at_release_with_row);
     RecordProperty("integrity_ok", figures_.integrity_ok);
     RecordProperty("kills_while_moving", figures_.kills_while_moving);
 }

@@ -64,6 +64,15 @@ std::vector<JobRow> jobs(sqlite3* db) {
     return rows;
 }
 
+std::optional<CarriedRow> carried(sqlite3* db) {
+    std::optional<CarriedRow> row;
+    each_row(db, "SELECT phase, height_mm, placed_id FROM carried_object", [&](sqlite3_stmt* s) {
+        row = CarriedRow{text(s, 0), sqlite3_column_double(s, 1), std::nullopt};
+        if (sqlite3_column_type(s, 2) != SQLITE_NULL) row->placed_id = sqlite3_column_int64(s, 2);
+    });
+    return row;
+}
+
 // The counts a job's rows imply (docs/store.md: a placed object of class unknown counts as flagged).
 JobRow expected_counts(const History& history, std::int64_t job) {
     JobRow counts;
@@ -83,7 +92,8 @@ History read_history(const std::filesystem::path& db) {
     const Connection connection = open_read_only(db);
     // One read transaction, so the check and the rows see the same snapshot.
     each_row(connection.get(), "BEGIN", [](sqlite3_stmt*) {});
-    History history{integrity(connection.get()), objects(connection.get()), jobs(connection.get())};
+    History history{integrity(connection.get()), objects(connection.get()), jobs(connection.get()),
+                    carried(connection.get())};
     each_row(connection.get(), "COMMIT", [](sqlite3_stmt*) {});
     return history;
 }

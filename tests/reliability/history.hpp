@@ -4,6 +4,7 @@
 // start finds the file exactly as the kill left it.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,18 @@ struct JobRow {
     std::int64_t dropped_count = 0;
 };
 
+// The carry record: the object armd had in its jaws (db/migrations/0002_carried_object.sql).
+struct CarriedRow {
+    std::string phase;  // picked, carrying, releasing
+    double height_mm = 0;
+    std::optional<std::int64_t> placed_id;
+};
+
 struct History {
     std::string integrity;  // PRAGMA integrity_check's rows, one a line: "ok" when sound
     std::vector<ObjectRow> objects;  // by id, which is the order they were written in
     std::vector<JobRow> jobs;        // by id
+    std::optional<CarriedRow> carried;
 };
 
 // Throws std::runtime_error when the file cannot be opened or read.

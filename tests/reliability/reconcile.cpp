@@ -20,11 +20,6 @@ double distance_xy(const nlohmann::json& point, const nlohmann::json& centre) {
                       point[1].get<double>() - centre[1].get<double>());
 }
 
-std::optional<int> held(const nlohmann::json& truth) {
-    if (truth["held"].is_null()) return std::nullopt;
-    return truth["held"].get<int>();
-}
-
 }  // namespace
 
 std::vector<BinObject> bin_objects(const nlohmann::json& truth) {
@@ -34,15 +29,6 @@ std::vector<BinObject> bin_objects(const nlohmann::json& truth) {
     }
     std::ranges::sort(placed, {}, &BinObject::id);
     return placed;
-}
-
-std::optional<InHand> object_in_hand(const nlohmann::json& at_kill, const nlohmann::json& settled,
-                                     const std::string& step) {
-    if (const auto id = held(at_kill)) return InHand{*id, true};
-    if (const auto id = held(settled)) return InHand{*id, true};
-    const auto placed = bin_objects(settled);
-    if (step == "placing" && !placed.empty()) return InHand{placed.back().id, false};
-    return std::nullopt;
 }
 
 Reconciliation reconcile(const std::vector<ObjectRow>& placed_rows, const std::vector<BinObject>& placed) {
@@ -68,10 +54,9 @@ bool world_is_stuck(const nlohmann::json& truth, const nlohmann::json& scenario)
         const double d = distance_xy(point, centre);
         return d > kCentredMm && d <= area["radius_mm"].get<double>();
     };
-    for (const auto& o : truth["objects"]) {
-        if (o["place"] == "sorting_area" && off_centre_in_area(o["position_mm"])) return true;
-    }
-    return held(truth) && off_centre_in_area(truth["grip_point_mm"]);
+    return std::ranges::any_of(truth["objects"], [&](const nlohmann::json& o) {
+        return o["place"] == "sorting_area" && off_centre_in_area(o["position_mm"]);
+    });
 }
 
 }  // namespace armd::reliability

@@ -3,7 +3,6 @@
 // invariant), and the one world state a crash can leave that no sort job recovers from.
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,17 +20,6 @@ struct BinObject {
 // The truth's objects in a bin, by id.
 std::vector<BinObject> bin_objects(const nlohmann::json& truth);
 
-// The object the arm was dealing with when armd died, if any: the one held at the kill or once the
-// arm came to rest (the board finishes the move it was given), else, when the last step published
-// was `placing`, the newest one in a bin (released, its row perhaps not yet written). `returning`
-// is published after the row is written.
-struct InHand {
-    int id = 0;
-    bool held = false;  // in the jaws, rather than released into a bin already
-};
-std::optional<InHand> object_in_hand(const nlohmann::json& at_kill, const nlohmann::json& settled,
-                                     const std::string& step);
-
 struct Reconciliation {
     std::vector<int> unrecorded;          // placed objects without a row
     std::vector<std::int64_t> unmatched;  // placed rows with no placed object left to be theirs
@@ -46,9 +34,9 @@ Reconciliation reconcile(const std::vector<ObjectRow>& placed_rows, const std::v
 // (25 and 30 mm), so a row can only match its own object; measured heights are off by < 1 mm.
 inline constexpr double kHeightToleranceMm = 2.5;
 
-// True when an object lies on the sorting area away from its centre, or is held above such a
-// spot (it falls there when the next armd resets the board): the sensor looks at the centre only,
-// so it may read an empty area, while the feeder sees an occupied one and never feeds again.
+// True when an object lies on the sorting area away from its centre: the sensor looks at the
+// centre only, so it may read an empty area, while the feeder sees an occupied one and never
+// feeds again. A held object is put back at the centre by the next job.
 bool world_is_stuck(const nlohmann::json& truth, const nlohmann::json& scenario);
 
 }  // namespace armd::reliability

@@ -9,6 +9,7 @@ armd_warnings(armd_sorting_stack)
 target_compile_options(armd_sorting_stack PRIVATE -Wno-mismatched-new-delete)
 
 add_executable(armd_sorting_tests
+    carried_fate_test.cpp
     config_test.cpp
     layout_test.cpp
     measurement_test.cpp

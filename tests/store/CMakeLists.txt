@@ -1,4 +1,5 @@
 add_executable(armd_store_tests
+    carried_test.cpp
     csv_test.cpp
     jobs_test.cpp
     migrations_test.cpp

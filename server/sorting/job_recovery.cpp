@@ -1,0 +1,89 @@
+// The start of every job: an object an earlier job left in the jaws is dealt with before anything
+// else moves, so that it ends where its record says, and its record says where it ended.
+#include "common/log.hpp"
+#include "sorting/carried_fate.hpp"
+#include "sorting/job_runner.hpp"
+#include "sorting/plan_runner.hpp"
+
+namespace armd::sorting {
+namespace {
+
+using boost::asio::awaitable;
+
+store::Timestamp now() {
+    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
+}
+
+bool is_slot(const std::string& destination) { return destination.find('#') != std::string::npos; }
+
+}  // namespace
+
+awaitable<Status> JobRunner::finish_carried() {
+    auto carried = store_.carried_object();
+    if (!carried) co_return carried.error();
+    if (!*carried) co_return Ok{};
+    if (auto fault = device_fault(ctx_.device.state())) co_return *fault;
+    const auto fate = carried_fate(**carried, ctx_.device.state(), ctx_.model.arm.gripper.calibration.open_width_m);
+    log::info("job.carried_object", {{"job", snapshot_.id},
+                                     {"from_job", (*carried)->measured.job_id},
+                                     {"phase", to_string((*carried)->phase)},
+                                     {"fate", to_string(fate)}});
+    switch (fate) {
+        case CarriedFate::forget: co_return store_.end_carry();
+        case CarriedFate::lost: co_return record_lost(**carried);
+        case CarriedFate::place: co_return co_await place_carried(**carried);
+        case CarriedFate::release_here: co_return co_await release_carried(**carried);
+        case CarriedFate::put_back: break;
+        case CarriedFate::moved:
+            co_return make_error("carried_object_moved",
+                                 "the jaws hold an object recorded as placed (row " +
+                                     std::to_string((*carried)->placed_id.value_or(0)) +
+                                     "), but the arm is no longer at its release point: take it out of the "
+                                     "gripper and put it where that row says, then start again");
+    }
+    if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
+    set_phase(JobPhase::placing);
+    if (auto down = co_await cycle_.lower(cycle_.sorting_area(), (*carried)->measured.height_m); !down) co_return down;
+    if (auto open = co_await cycle_.let_go(cycle_.sorting_area(), (*carried)->measured.height_m); !open) co_return open;
+    co_return store_.end_carry();
+}
+
+// Where this job puts an object of its class, recorded under this job, which is the one placing it.
+awaitable<Status> JobRunner::place_carried(const store::CarriedObject& carried) {
+    if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
+    auto destination = destinations_.next(carried.measured.height_class);
+    if (!destination) co_return destination.error();
+    store::SortedObject row = carried.measured;
+    row.job_id = snapshot_.id;
+    row.mode = to_int(snapshot_.params.mode);
+    row.destination = destination->name;
+    row.outcome = store::Outcome::placed;
+    row.cycle_time_s = 0;
+    set_phase(JobPhase::placing);
+    auto id = co_await place(*destination, row);
+    if (!id) co_return id.error();
+    co_return Ok{};
+}
+
+awaitable<Status> JobRunner::release_carried(const store::CarriedObject& carried) {
+    if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
+    set_phase(JobPhase::placing);
+    if (auto released = co_await cycle_.release_here(is_slot(carried.placed_destination)); !released) co_return released;
+    co_return store_.end_carry();
+}
+
+Status JobRunner::record_lost(const store::CarriedObject& carried) {
+    store::SortedObject row = carried.measured;
+    row.job_id = snapshot_.id;
+    row.mode = to_int(snapshot_.params.mode);
+    row.time = now();
+    row.destination = "unknown";
+    row.outcome = store::Outcome::dropped;
+    row.cycle_time_s = 0;
+    auto id = store_.end_carry_with(row);
+    if (!id) return id.error();
+    published(row, *id);
+    return Ok{};
+}
+
+}  // namespace armd::sorting
