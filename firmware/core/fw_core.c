@@ -54,10 +54,20 @@ static void emergency_stop(fw_core *c)
 
 void fw_rx(fw_core *core, uint8_t byte, uint32_t now_ms)
 {
+    const uint8_t second_estop = core->estop_half && byte == RT_ESTOP;
     core->last_rx_ms = now_ms;
+    core->estop_half = 0;
     switch (byte) {
     case RT_ESTOP:
-        emergency_stop(core);
+        /* Two in a row: one byte damaged on the line into a '!' must not stop the arm. A lone
+           one inside a line spoils it (error:4), so that line is refused and sent again. */
+        if (second_estop) {
+            emergency_stop(core);
+        } else {
+            core->estop_half = 1;
+            if (core->len)
+                core->bad_char = 1;
+        }
         return;
     case RT_STATUS:
         report_status(core, now_ms);

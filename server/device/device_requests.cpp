@@ -147,7 +147,7 @@ asio::awaitable<CommandResult> DeviceCore::move(std::vector<ServoTarget> group, 
 asio::awaitable<Status> DeviceCore::emergency_stop() {
     const auto self = shared_from_this();
     if (!session_) co_return make_error(errors::link_down, "not connected");
-    write("!", true);
+    write("!!", true);
     write("?", true);
     co_return co_await wait_for(
         [](const DeviceState& s) -> std::optional<Status> {

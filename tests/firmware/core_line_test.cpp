@@ -124,12 +124,14 @@ TEST_F(Core, CancelDropsThePartialLine)
     EXPECT_EQ(b.set_pulse_calls, 0);
 }
 
-TEST_F(Core, EstopMidLineLocksThatLine)
+// The stop acts at once; the line it landed in is refused (its first '!' spoiled it).
+TEST_F(Core, EstopMidLineStopsAndRefusesThatLine)
 {
-    auto out = b.bytes("#0P1!500\r");
+    auto out = b.bytes("#0P1!!500\r");
     ASSERT_EQ(out.size(), 2u);
     EXPECT_EQ(out[0], "ALARM:1 emergency stop");
-    EXPECT_EQ(out[1], "error:8 locked");
+    EXPECT_EQ(out[1].rfind("error:4", 0), 0u);
+    EXPECT_EQ(b.reply("#0P1500"), "error:8 locked");
 }
 
 TEST_F(Core, StatusFormat)

@@ -180,6 +180,18 @@ TEST_F(Core, CurrentBudgetRefusesTheGroup)
     EXPECT_EQ(b.reply("#0P1000#2P1000#3P1000#4P1000#5P1000T2000"), "ok");
 }
 
+// Noise on the line can turn any byte into a '!': only two in a row stop the arm, and a lone one
+// inside a line makes the board refuse that line rather than run what is left of it.
+TEST_F(Core, ALoneBangNeitherStopsNorLetsADamagedLineRun)
+{
+    EXPECT_TRUE(b.bytes("!").empty());
+    EXPECT_EQ(b.bytes("?!?").size(), 2u);  // the status reports alone
+    EXPECT_EQ(status_field("State"), "Idle");
+    EXPECT_EQ(b.send("#0P15!00").at(0).rfind("error:4", 0), 0u);
+    EXPECT_EQ(b.pulse[0], 0);
+    EXPECT_EQ(b.reply("#0P1500"), "ok");
+}
+
 TEST_F(Core, EstopStopsEverythingUntilCleared)
 {
     b.reply("#0P1000");
@@ -187,7 +199,7 @@ TEST_F(Core, EstopStopsEverythingUntilCleared)
     b.reply("#0P2000T1000");
     b.frames(5);
     uint16_t at = b.pulse[0];
-    auto out = b.bytes("!");
+    auto out = b.bytes("!!");
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0], "ALARM:1 emergency stop");
     b.frames(5);

@@ -145,7 +145,7 @@ TEST_F(Firmware, EmergencyStopWithinOneFrame)
     ok("#0P2000T2000");
     b.run_ms(500);
     b.clear_pulses();
-    b.send("!");
+    b.send("!!");
     uint64_t sent = b.now();
     ASSERT_TRUE(b.wait_prefix("ALARM:1 emergency stop", 100));
     b.run_ms(200);

@@ -211,6 +211,8 @@ TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
             EXPECT_TRUE(ended.state == JobState::completed || ended.state == JobState::error ||
                         ended.state == JobState::interrupted)
                 << to_string(ended.state) << ": " << ended.message;
+            // A byte damaged into a '!' is no emergency stop: that takes two in a row.
+            EXPECT_NE(stack.device().state().firmware, device::FirmwareState::estop) << ended.message;
             const auto& counters = stack.device().state().counters;
             EXPECT_GT(counters.bad_crc + counters.firmware_errors + counters.timeouts, 0u) << "the noise was noticed";
             // No garbled command moved anything: every object sits where its class sends it.
