@@ -38,8 +38,8 @@ awaitable<Status> JobRunner::finish_carried() {
             co_return make_error("carried_object_moved",
                                  "the jaws hold an object recorded as placed (row " +
                                      std::to_string((*carried)->placed_id.value_or(0)) +
-                                     "), but the arm is no longer at its release point: take it out of the "
-                                     "gripper and put it where that row says, then start again");
+                                     ") whose arm has left the release point: jog it back, or take the object "
+                                     "to where that row says by hand, then open the gripper and start again");
     }
     if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
     set_phase(JobPhase::placing);
