@@ -113,7 +113,8 @@ TEST(InverseKinematics, RefusesUnreachableTargetsWithTheRightReason) {
         } else if (!solved.ok()) {
             EXPECT_TRUE(solved.error().code == "joint_limit" || solved.error().code == "below_table")
                 << solved.error().code;
-            for (const IkSolution& c : ik_candidates(arm, target).value()) EXPECT_FALSE(c.usable());
+            const auto candidates = ik_candidates(arm, target);
+            for (const IkSolution& c : candidates.value()) EXPECT_FALSE(c.usable());
             ++counts[2];
         } else {
             EXPECT_LE((grip_frame(g, solved.value()) .translation() - target.position_m).norm(), 1e-9);

@@ -140,7 +140,8 @@ TEST(JobControl, UntilEmptyCompletesWhenTheAreaStaysEmptyOnTheBoardsClock) {
             EXPECT_EQ(ended.state, JobState::completed) << ended.message;
             EXPECT_EQ(ended.sorted(), 3);
             EXPECT_EQ(ended.message, "the sorting area stayed empty for 3.000 s");
-            for (const auto& o : stack.truth()["objects"]) EXPECT_EQ(o["location"], "bucket");
+            const auto truth = stack.truth();
+            for (const auto& o : truth["objects"]) EXPECT_EQ(o["location"], "bucket");
         },
         kDeadline);
 }
