@@ -10,10 +10,6 @@ namespace {
 
 using boost::asio::awaitable;
 
-store::Timestamp now() {
-    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
-}
-
 bool is_slot(const std::string& destination) { return destination.find('#') != std::string::npos; }
 
 }  // namespace
@@ -33,7 +29,7 @@ awaitable<Status> JobRunner::finish_carried() {
         case CarriedFate::lost: co_return record_lost(**carried);
         case CarriedFate::place: co_return co_await place_carried(**carried);
         case CarriedFate::release_here: co_return co_await release_carried(**carried);
-        case CarriedFate::put_back: break;
+        case CarriedFate::put_back: co_return co_await put_back_carried(**carried);
         case CarriedFate::moved:
             co_return make_error("carried_object_moved",
                                  "the jaws hold an object recorded as placed (row " +
@@ -41,11 +37,30 @@ awaitable<Status> JobRunner::finish_carried() {
                                      ") whose arm has left the release point: jog it back, or take the object "
                                      "to where that row says by hand, then open the gripper and start again");
     }
+    co_return Ok{};
+}
+
+// Back where it was picked from, to be measured again: never known to have come away.
+awaitable<Status> JobRunner::put_back_carried(const store::CarriedObject& carried) {
     if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
     set_phase(JobPhase::placing);
-    if (auto down = co_await cycle_.lower(cycle_.sorting_area(), (*carried)->measured.height_m); !down) co_return down;
-    if (auto open = co_await cycle_.let_go(cycle_.sorting_area(), (*carried)->measured.height_m); !open) co_return open;
+    const Destination area = cycle_.sorting_area();
+    if (auto down = co_await cycle_.lower(area, carried.measured.height_m); !down) co_return down;
+    if (auto open = co_await cycle_.let_go(area, carried.measured.height_m); !open) co_return open;
     co_return store_.end_carry();
+}
+
+// The carried object's row as this job records it.
+store::SortedObject JobRunner::carried_row(const store::CarriedObject& carried, std::string destination,
+                                           store::Outcome outcome) const {
+    store::SortedObject row = carried.measured;
+    row.job_id = snapshot_.id;
+    row.mode = to_int(snapshot_.params.mode);
+    row.time = store::timestamp_now();
+    row.destination = std::move(destination);
+    row.outcome = outcome;
+    row.cycle_time_s = 0;
+    return row;
 }
 
 // Where this job puts an object of its class, recorded under this job, which is the one placing it.
@@ -53,14 +68,8 @@ awaitable<Status> JobRunner::place_carried(const store::CarriedObject& carried) 
     if (auto synced = cycle_.sync_with_device(); !synced) co_return synced;
     auto destination = destinations_.next(carried.measured.height_class);
     if (!destination) co_return destination.error();
-    store::SortedObject row = carried.measured;
-    row.job_id = snapshot_.id;
-    row.mode = to_int(snapshot_.params.mode);
-    row.destination = destination->name;
-    row.outcome = store::Outcome::placed;
-    row.cycle_time_s = 0;
     set_phase(JobPhase::placing);
-    auto id = co_await place(*destination, row);
+    auto id = co_await place(*destination, carried_row(carried, destination->name, store::Outcome::placed));
     if (!id) co_return id.error();
     co_return Ok{};
 }
@@ -73,13 +82,7 @@ awaitable<Status> JobRunner::release_carried(const store::CarriedObject& carried
 }
 
 Status JobRunner::record_lost(const store::CarriedObject& carried) {
-    store::SortedObject row = carried.measured;
-    row.job_id = snapshot_.id;
-    row.mode = to_int(snapshot_.params.mode);
-    row.time = now();
-    row.destination = "unknown";
-    row.outcome = store::Outcome::dropped;
-    row.cycle_time_s = 0;
+    const auto row = carried_row(carried, "unknown", store::Outcome::dropped);
     auto id = store_.end_carry_with(row);
     if (!id) return id.error();
     published(row, *id);

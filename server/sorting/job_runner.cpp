@@ -8,10 +8,6 @@ namespace {
 
 using boost::asio::awaitable;
 
-store::Timestamp now() {
-    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
-}
-
 Error invalid_transition(JobState from, const char* to) {
     return make_error("invalid_transition",
                       "cannot " + std::string(to) + " a job that is " + std::string(to_string(from)));
@@ -83,7 +79,7 @@ void JobRunner::finish(JobState state, std::string message) {
     snapshot_.state = state;
     snapshot_.phase = JobPhase::idle;
     snapshot_.message = std::move(message);
-    snapshot_.ended_at = now();
+    snapshot_.ended_at = store::timestamp_now();
     if (auto ended = store_.finish_job(snapshot_.id, job_status(state), snapshot_.message, *snapshot_.ended_at);
         !ended)
         snapshot_.message += " (not saved: " + ended.error().message + ")";
@@ -191,7 +187,7 @@ awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::ui
 awaitable<Result<std::int64_t>> JobRunner::place(const Destination& destination, store::SortedObject row) {
     if (auto lowered = co_await cycle_.lower(destination, row.height_m); !lowered) co_return lowered.error();
     destinations_.fill(row.height_class);
-    row.time = now();
+    row.time = store::timestamp_now();
     auto id = store_.record_release(row, release_joints(cycle_.arm_state()));
     if (!id) co_return id.error();
     published(row, *id);
@@ -208,7 +204,7 @@ store::SortedObject JobRunner::row_of(const ObjectReading& object, const std::st
                                       store::Outcome outcome, std::uint32_t started_ms) const {
     store::SortedObject row;
     row.job_id = snapshot_.id;
-    row.time = now();
+    row.time = store::timestamp_now();
     row.mode = to_int(snapshot_.params.mode);
     row.raw_samples = object.reading.raw;
     row.distance_m = object.distance_m;

@@ -55,7 +55,10 @@ private:
     boost::asio::awaitable<Status> finish_carried();
     boost::asio::awaitable<Status> place_carried(const store::CarriedObject& carried);
     boost::asio::awaitable<Status> release_carried(const store::CarriedObject& carried);
+    boost::asio::awaitable<Status> put_back_carried(const store::CarriedObject& carried);
     Status record_lost(const store::CarriedObject& carried);
+    store::SortedObject carried_row(const store::CarriedObject& carried, std::string destination,
+                                    store::Outcome outcome) const;
     double seconds_since(std::uint32_t started_ms) const;
     void set_state(JobState state);
     void set_phase(JobPhase phase);

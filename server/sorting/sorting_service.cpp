@@ -16,10 +16,6 @@ namespace {
 
 using boost::asio::awaitable;
 
-store::Timestamp now() {
-    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
-}
-
 // The coroutine owns what the job needs beyond the service: its runner and its signal.
 awaitable<void> run_job(std::shared_ptr<JobRunner> runner, std::shared_ptr<JobSignal> signal) {
     co_await runner->run();
@@ -56,7 +52,7 @@ Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
     if (busy()) return make_error("job_running", "a job is running: stop or abort it first");
     if (auto valid = validate(params); !valid) return valid.error();
     if (auto fault = device_fault(device_.state())) return *fault;
-    auto job = store_.create_job(to_int(params.mode), to_json(params), now());
+    auto job = store_.create_job(to_int(params.mode), to_json(params), store::timestamp_now());
     if (!job) return job.error();
     JobSnapshot snapshot;
     snapshot.id = job->id;

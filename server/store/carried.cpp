@@ -77,29 +77,20 @@ Status begin_carry(Database& db, const SortedObject& measured) {
 Status mark_carrying(Database& db) { return set_phase(db, CarryPhase::picked, CarryPhase::carrying); }
 
 Result<std::int64_t> record_release(Database& db, const SortedObject& placed, const std::array<double, 5>& release_joints_rad) {
-    auto transaction = Transaction::begin(db);
-    if (!transaction) return transaction.error();
-    auto id = insert_object(db, placed);
-    if (!id) return id;
-    if (auto done = run(db,
-                        "UPDATE carried_object SET phase = 'releasing', placed_id = ?, release_joints_rad = ? "
-                        "WHERE phase = 'carrying'",
-                        {*id, nlohmann::json(release_joints_rad).dump()});
-        !done)
-        return done.error();
-    if (db.changes() == 0) return make_error("not_carrying", "no carried object in phase carrying");
-    if (auto committed = transaction->commit(); !committed) return committed.error();
-    return id;
+    return record_object_and(db, placed, [&](std::int64_t id) -> Status {
+        if (auto done = run(db,
+                            "UPDATE carried_object SET phase = 'releasing', placed_id = ?, release_joints_rad = ? "
+                            "WHERE phase = 'carrying'",
+                            {id, nlohmann::json(release_joints_rad).dump()});
+            !done)
+            return done;
+        if (db.changes() == 0) return make_error("not_carrying", "no carried object in phase carrying");
+        return Ok{};
+    });
 }
 
 Result<std::int64_t> end_carry_with(Database& db, const SortedObject& row) {
-    auto transaction = Transaction::begin(db);
-    if (!transaction) return transaction.error();
-    auto id = insert_object(db, row);
-    if (!id) return id;
-    if (auto done = end_carry(db); !done) return done.error();
-    if (auto committed = transaction->commit(); !committed) return committed.error();
-    return id;
+    return record_object_and(db, row, [&](std::int64_t) { return end_carry(db); });
 }
 
 Status end_carry(Database& db) { return run(db, "DELETE FROM carried_object"); }

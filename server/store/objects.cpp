@@ -42,25 +42,7 @@ Status check_job(Database& db, const SortedObject& object) {
     return Ok{};
 }
 
-Result<std::vector<SortedObject>> select_page(Database& db, const ObjectQuery& query) {
-    SqlWhere where = where_clause(query.filter, query.order.field);
-    where.values.emplace_back(query.limit);
-    where.values.emplace_back(query.offset);
-    auto select = db.cached("SELECT " + std::string(object_columns) + " FROM objects" +
-                            where.clause + order_clause(query.order) + " LIMIT ? OFFSET ?");
-    if (!select) return select.error();
-    if (auto status = (*select)->bind_all(where.values); !status) return status.error();
-    std::vector<SortedObject> rows;
-    for (;;) {
-        auto row = (*select)->step();
-        if (!row) return row.error();
-        if (!*row) return rows;
-        rows.push_back(read_object(**select));
-    }
-}
-
-}  // namespace
-
+// Within the caller's transaction.
 Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
     if (auto status = check_fields(object); !status) return status.error();
     if (auto status = check_job(db, object); !status) return status.error();
@@ -90,11 +72,36 @@ Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
     return id;
 }
 
+Result<std::vector<SortedObject>> select_page(Database& db, const ObjectQuery& query) {
+    SqlWhere where = where_clause(query.filter, query.order.field);
+    where.values.emplace_back(query.limit);
+    where.values.emplace_back(query.offset);
+    auto select = db.cached("SELECT " + std::string(object_columns) + " FROM objects" +
+                            where.clause + order_clause(query.order) + " LIMIT ? OFFSET ?");
+    if (!select) return select.error();
+    if (auto status = (*select)->bind_all(where.values); !status) return status.error();
+    std::vector<SortedObject> rows;
+    for (;;) {
+        auto row = (*select)->step();
+        if (!row) return row.error();
+        if (!*row) return rows;
+        rows.push_back(read_object(**select));
+    }
+}
+
+}  // namespace
+
 Result<std::int64_t> record_object(Database& db, const SortedObject& object) {
+    return record_object_and(db, object, [](std::int64_t) { return Status(Ok{}); });
+}
+
+Result<std::int64_t> record_object_and(Database& db, const SortedObject& object,
+                                       const std::function<Status(std::int64_t id)>& also) {
     auto transaction = Transaction::begin(db);
     if (!transaction) return transaction.error();
     auto id = insert_object(db, object);
     if (!id) return id;
+    if (auto status = also(*id); !status) return status.error();
     if (auto status = transaction->commit(); !status) return status.error();
     return id;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The objects table: recording sorted objects and reading them back a page at a time.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -19,8 +20,10 @@ struct ObjectPage {
 // One transaction: the row, its rank, and its job's counts, so counts always match rows.
 // The job must exist, be running, and have the object's mode. Returns the new id.
 Result<std::int64_t> record_object(Database& db, const SortedObject& object);
-// As record_object, within the caller's transaction (which must also keep the counts' promise).
-Result<std::int64_t> insert_object(Database& db, const SortedObject& object);
+// As record_object, and `also` (given the new id) in the same transaction: a change that must
+// never be seen without the row, nor the row without it. An error from `also` writes neither.
+Result<std::int64_t> record_object_and(Database& db, const SortedObject& object,
+                                       const std::function<Status(std::int64_t id)>& also);
 // Sets the cycle time of an object recorded before its cycle ended (error "not_found" if no row).
 Status set_cycle_time(Database& db, std::int64_t object_id, double cycle_time_s);
 // As record_object for many objects in one transaction (imports, the bench's setup).

@@ -13,6 +13,10 @@ namespace armd::store {
 // Microseconds since the Unix epoch, UTC: the database's resolution, so values round-trip.
 using Timestamp = std::chrono::sys_time<std::chrono::microseconds>;
 
+inline Timestamp timestamp_now() {
+    return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
+}
+
 enum class JobStatus { running, completed, stopped, aborted, error, interrupted };
 enum class HeightClass { short_object, tall_object, unknown };
 enum class Outcome { placed, dropped, flagged };
