@@ -17,6 +17,13 @@ include(CTest)
 
 find_package(Threads REQUIRED)
 
+# Asio and Beast headers change signatures with these macros (without BOOST_ASIO_NO_DEPRECATED,
+# socket::close returns an error_code; with it, void), and the linker keeps one copy of every
+# inline function: a macro set on one library only lets another library's copy be called with
+# the wrong calling convention. Every C++ translation unit sees the same set.
+add_compile_definitions($<$<COMPILE_LANGUAGE:CXX>:BOOST_ASIO_NO_DEPRECATED>
+                        $<$<COMPILE_LANGUAGE:CXX>:BOOST_BEAST_USE_STD_STRING_VIEW>)
+
 # One folder per concern; each adds its own targets and tests. The order is the data flow of
 # docs/architecture.md: pure arm model first, the api last.
 set(ARMD_COMPONENTS

@@ -28,5 +28,4 @@ target_link_libraries(armd_api
     PUBLIC armd_common armd_log Boost::headers nlohmann_json::nlohmann_json
     PRIVATE Threads::Threads)
 # Boost and json headers come in as SYSTEM (imported targets), so their warnings are not ours.
-target_compile_definitions(armd_api PUBLIC BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)
 armd_warnings(armd_api)

@@ -26,6 +26,16 @@ std::filesystem::path scenario_path(const std::string& name) {
     return std::filesystem::exists(own) ? own : std::filesystem::path(ARMD_CONFIG_DIR) / "scenarios" / name;
 }
 
+// Under ASan the host runs several times slower, but the simulated board, on its own clock, talks
+// just as fast: at the full time factor its reports outrun the Device and every reply queues
+// behind them until commands time out. A sanitized build slows the board's clock instead, and
+// waits as much longer for a test to finish.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kHostSlowdown = 4.0;
+#else
+constexpr double kHostSlowdown = 1.0;
+#endif
+
 }  // namespace
 
 Stack::Stack(StackOptions options) : dir_(fresh_dir()), config_file_(dir_ / "al5d.json") {
@@ -38,7 +48,7 @@ Stack::Stack(StackOptions options) : dir_(fresh_dir()), config_file_(dir_ / "al5
     if (options.adjust) options.adjust(config);
 
     sim::SimOptions sim_options;
-    sim_options.time_factor = options.time_factor;
+    sim_options.time_factor = options.time_factor / kHostSlowdown;
     sim_ = std::make_unique<sim::SimHost>(arm_, sensor_, sim::load_scenario(scenario_path(options.scenario)).value(),
                                           sim_options);
 
@@ -71,11 +81,12 @@ Stack::~Stack() {
 }
 
 void Stack::run(std::function<boost::asio::awaitable<void>()> body, std::chrono::seconds deadline) {
-    boost::asio::steady_timer guard(io_, deadline);
+    const auto allowed = std::chrono::duration_cast<std::chrono::seconds>(deadline * kHostSlowdown);
+    boost::asio::steady_timer guard(io_, allowed);
     bool finished = false;
     guard.async_wait([&](boost::system::error_code ec) {
         if (ec) return;
-        ADD_FAILURE() << "the test did not finish within " << deadline.count() << " s";
+        ADD_FAILURE() << "the test did not finish within " << allowed.count() << " s";
         io_.stop();
     });
     boost::asio::co_spawn(io_, body(), [&](std::exception_ptr error) {

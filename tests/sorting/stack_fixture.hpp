@@ -28,7 +28,7 @@ namespace armd::sorting::testing {
 
 struct StackOptions {
     std::string scenario;          // a file name in tests/sorting/scenarios or config/scenarios
-    double time_factor = 20.0;     // simulated seconds per wall second
+    double time_factor = 20.0;     // simulated seconds per wall second (a quarter of it under ASan)
     std::function<void(SortingConfig&)> adjust;  // changes to the shipped config before the service starts
 };
 
