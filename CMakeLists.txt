@@ -17,12 +17,11 @@ include(CTest)
 
 find_package(Threads REQUIRED)
 
-# Asio and Beast headers change signatures with these macros (without BOOST_ASIO_NO_DEPRECATED,
-# socket::close returns an error_code; with it, void), and the linker keeps one copy of every
-# inline function: a macro set on one library only lets another library's copy be called with
-# the wrong calling convention. Every C++ translation unit sees the same set.
-add_compile_definitions($<$<COMPILE_LANGUAGE:CXX>:BOOST_ASIO_NO_DEPRECATED>
-                        $<$<COMPILE_LANGUAGE:CXX>:BOOST_BEAST_USE_STD_STRING_VIEW>)
+# BOOST_ASIO_NO_DEPRECATED changes Asio's signatures (socket::close returns void instead of an
+# error_code), and the linker keeps one copy of every inline function: set on one library only,
+# it lets another library's copy be called with the wrong calling convention. Every C++
+# translation unit sees it.
+add_compile_definitions($<$<COMPILE_LANGUAGE:CXX>:BOOST_ASIO_NO_DEPRECATED>)
 
 # One folder per concern; each adds its own targets and tests. The order is the data flow of
 # docs/architecture.md: pure arm model first, the api last.
