@@ -4,6 +4,11 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -16,16 +21,41 @@
 
 namespace armd::app::test {
 
-std::uint16_t free_loopback_port() {
+namespace {
+
+// The first port the kernel hands out for outgoing connections.
+int ephemeral_low() {
+    std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
+    int low = 0;
+    return range >> low && low > 2048 ? low : 32768;
+}
+
+bool bindable(std::uint16_t port) {
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    socklen_t length = sizeof address;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+    address.sin_port = htons(port);
+    const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
     ::close(fd);
-    return ntohs(address.sin_port);
+    return free;
+}
+
+}  // namespace
+
+// Below the ephemeral range: a port from bind(0) comes from that range, so between its check and
+// the server's bind any outgoing connection could take it, a poll of the port itself included
+// (TCP lets a connect to a closed loopback port from that same port succeed, as a simultaneous
+// open). The crash test restarts armd on a fresh port 50 times and once lost that race.
+std::uint16_t free_loopback_port() {
+    const int low = ephemeral_low();
+    std::mt19937 pick{std::random_device{}()};
+    std::uniform_int_distribution<int> ports(std::max(1025, low - 12000), low - 1);
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+        const auto port = static_cast<std::uint16_t>(ports(pick));
+        if (bindable(port)) return port;
+    }
+    throw std::runtime_error("no free loopback port below " + std::to_string(low));
 }
 
 namespace asio = boost::asio;

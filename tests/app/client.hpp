@@ -23,8 +23,9 @@ struct Reply {
     std::string code() const;  // error.code, "" if none
 };
 
-// A loopback port nobody listens on right now; another process may take it before the server
-// under test does, which its failed start then reports.
+// A loopback port nobody holds right now, below the kernel's ephemeral range so that no outgoing
+// connection can take it; another test's server may still bind it first, which its failed start
+// then reports.
 std::uint16_t free_loopback_port();
 
 // `source` picks the client's loopback address (the auth throttle counts per address).
