@@ -2,7 +2,6 @@
 // What the arm subcommands share: the common options (--json, --config, --help), loading the
 // arm config, reporting errors in text or JSON, and unit conversion at the command line.
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -12,11 +11,9 @@
 #include "app/cli_args.hpp"
 #include "arm/arm_config.hpp"
 #include "arm/joint.hpp"
+#include "common/units.hpp"
 
 namespace armd::app {
-
-inline constexpr double kDeg = std::numbers::pi / 180.0;
-inline constexpr double kMm = 1e-3;
 
 // Exit statuses: 0 done, 1 the request cannot be honoured (unreachable, overloaded, bad config),
 // 2 the command line is wrong.

@@ -9,16 +9,16 @@
 #include <sstream>
 #include <string>
 
+#include "common/units.hpp"
+
 namespace armd::arm {
 
 namespace {
 
 using nlohmann::json;
 
-constexpr double kMm = 1e-3;
 constexpr double kGram = 1e-3;
 constexpr double kMilliamp = 1e-3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kKgCm = 9.80665 * 0.01;   // one kg·cm in N·m
 // The firmware refuses channel limits outside this (docs/protocol.md, $L).
 constexpr double kWireMinUs = 500.0;

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <random>
 
 #include "arm/kinematics.hpp"
+#include "common/units.hpp"
 
 namespace armd::arm {
 
@@ -83,10 +83,9 @@ WorkspaceReport sample_workspace(const ArmConfig& arm, int samples, std::uint64_
 }
 
 void write_cloud_csv(std::ostream& out, const std::vector<WorkspacePoint>& points) {
-    constexpr double kDeg = 180.0 / std::numbers::pi;
     out << "base_deg,shoulder_deg,elbow_deg,wrist_deg,wrist_rotate_deg,x_mm,y_mm,z_mm\n";
     for (const WorkspacePoint& p : points) {
-        for (int i = 0; i < kJointCount; ++i) out << p.q[i] * kDeg << ',';
+        for (int i = 0; i < kJointCount; ++i) out << p.q[i] / kDeg << ',';
         out << p.grip_m.x() * 1000.0 << ',' << p.grip_m.y() * 1000.0 << ','
             << p.grip_m.z() * 1000.0 << '\n';
     }

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
+
+#include "common/units.hpp"
 
 namespace armd::motion {
 
@@ -49,7 +50,7 @@ Result<MotionModel> make_motion_model(const arm::ArmConfig& arm, const MotionSet
         if (!limits.ok()) return limits.error();
         model.channels[static_cast<std::size_t>(j.channel)] = limits.value();
     }
-    const double gripper_us_per_rad = settings.gripper_us_per_deg * 180.0 / std::numbers::pi;
+    const double gripper_us_per_rad = settings.gripper_us_per_deg / kDeg;
     auto gripper = channel_limits("gripper", arm.gripper.servo, gripper_us_per_rad,
                                   settings.speed_margin);
     if (!gripper.ok()) return gripper.error();

@@ -1,10 +1,10 @@
 // GET /api/arm/model, POST /api/arm/statics, GET /api/arm/workspace.
 #include <memory>
-#include <numbers>
 
 #include "arm/dh_chain.hpp"
 #include "arm/statics.hpp"
 #include "arm/workspace.hpp"
+#include "common/units.hpp"
 #include "routes/body.hpp"
 #include "routes/http_errors.hpp"
 #include "routes/route_groups.hpp"
@@ -15,7 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kWorkspaceSamples = 20000;
 
 const json kStaticsSchema = {{"type", "object"},

@@ -2,7 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <numbers>
+
+#include "common/units.hpp"
 
 namespace armd::routes {
 
@@ -83,7 +84,7 @@ Result<arm::JointVector> joint_angles(const nlohmann::json& body) {
     for (int i = 0; i < arm::kJointCount; ++i) {
         const auto& v = (*it)[static_cast<std::size_t>(i)];
         if (!v.is_number()) return field_error("angles_deg", "must hold numbers only");
-        q[i] = v.get<double>() * (std::numbers::pi / 180.0);
+        q[i] = v.get<double>() * kDeg;
     }
     return q;
 }

@@ -1,9 +1,9 @@
 #include "routes/domain_json.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "arm/kinematics.hpp"
+#include "common/units.hpp"
 #include "routes/time_text.hpp"
 
 namespace armd::routes {
@@ -11,8 +11,6 @@ namespace armd::routes {
 using nlohmann::json;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Joint angles read back from pulses carry float noise the page would print.
 double rounded(double value, double step) { return std::round(value / step) * step; }

@@ -2,13 +2,14 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
+
+#include "common/units.hpp"
 
 namespace armd::sorting {
 namespace {
 
 // Servo deadband and pulse rounding stay well inside this; any jog moves a joint further.
-constexpr double kSameJoint_rad = 0.5 * std::numbers::pi / 180.0;
+constexpr double kSameJoint_rad = 0.5 * kDeg;
 constexpr double kOpenSlack_m = 0.001;
 
 enum class Jaws { limp, open, closed };

@@ -2,14 +2,12 @@
 #include "sorting/taught_poses.hpp"
 
 #include <cmath>
-#include <numbers>
 
+#include "common/units.hpp"
 #include "sorting/config_fields.hpp"
 
 namespace armd::sorting {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double rounded(double v, double step) { return std::round(v / step) * step; }
 

@@ -4,13 +4,13 @@
 
 #include "arm/servo_calibration.hpp"
 #include "arm/supply.hpp"
+#include "common/units.hpp"
 #include "test_support.hpp"
 
 namespace armd::arm {
 namespace {
 
 using testing::shipped_config;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(ServoCalibration, AngleAndPulseRoundTripAcrossEveryJointsRange) {
     for (const JointConfig& j : shipped_config().joints) {

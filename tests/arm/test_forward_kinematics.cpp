@@ -2,10 +2,10 @@
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <numbers>
 
 #include "arm/jacobian.hpp"
 #include "arm/kinematics.hpp"
+#include "common/units.hpp"
 #include "kdl_reference.hpp"
 #include "test_support.hpp"
 
@@ -14,7 +14,6 @@ namespace {
 
 using testing::rotation_error;
 using testing::shipped_config;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(ForwardKinematics, AgreesWithKdlOnEveryFrameForTenThousandConfigurations) {
     const ArmConfig& arm = shipped_config();

@@ -4,6 +4,7 @@
 
 #include "arm/inverse_kinematics.hpp"
 #include "arm/kinematics.hpp"
+#include "common/units.hpp"
 #include "test_support.hpp"
 
 namespace armd::arm {
@@ -11,7 +12,6 @@ namespace {
 
 using testing::rotation_error;
 using testing::shipped_config;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool clears_table(const Geometry& g, const JointVector& q) {
     const LinkFrames f = link_frames(g, q);
