@@ -28,9 +28,8 @@ api::ServerConfig server_config(const ServeOptions& o) {
 // host's heartbeat: the watchdog is stretched by the same factor so heartbeats still arrive in
 // time. The report period stays fine-grained: jobs judge a move finished from the reports, and
 // at 200 ms the simulator's grasps failed.
-device::DeviceOptions device_options(const AppConfig& c, const std::string& url, double time_factor) {
+device::DeviceOptions device_options(const AppConfig& c, double time_factor) {
     device::DeviceOptions options;
-    options.url = url;
     options.settings = device::board_settings_from_arm(c.arm);
     const double factor = std::max(1.0, time_factor);
     options.settings.watchdog_ms = static_cast<int>(std::min(60000.0, options.settings.watchdog_ms * factor * 2));
@@ -85,27 +84,20 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
     domain_.layout = layout_from_poses(config_);
     domain_.connect = [this](std::string url) { return connect(std::move(url)); };
     domain_.disconnect = [this] { return disconnect(); };
-    make_link(options.device_url.value_or(""));
-    manual_ = std::make_unique<routes::ManualMotion>(domain_);
-    domain_.manual = manual_.get();
+    device_ = std::make_unique<device::Device>(io_.get_executor(), device_options(config_, options_.time_factor),
+                                              config_.arm, config_.sensor);
+    sorting_ = std::make_unique<sorting::SortingService>(io_.get_executor(), *device_, store_, config_.motion,
+                                                         config_.sensor, config_.sorting, options_.config);
+    domain_.device = device_.get();
+    domain_.sorting = sorting_.get();
+    domain_.device_url = options.device_url.value_or("");
+    domain_.motion_exec = &sorting_->motion();
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
     metrics_ = std::make_unique<routes::MetricsFeed>(server_->metrics(), domain_);
 }
 
 Appliance::~Appliance() = default;
-
-void Appliance::make_link(const std::string& url) {
-    devices_.push_back(std::make_unique<device::Device>(io_.get_executor(), device_options(config_, url, options_.time_factor),
-                                                        config_.arm, config_.sensor));
-    services_.push_back(std::make_unique<sorting::SortingService>(io_.get_executor(), *devices_.back(), store_,
-                                                                  config_.motion, config_.sensor, config_.sorting,
-                                                                  options_.config));
-    domain_.device = devices_.back().get();
-    domain_.sorting = services_.back().get();
-    domain_.device_url = url;
-    domain_.device_started = false;
-}
 
 Status Appliance::start() {
     if (scenario_) {
@@ -114,17 +106,13 @@ Status Appliance::start() {
         sim_ = std::make_unique<sim::SimHost>(config_.arm, config_.sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
         domain_.device_url = sim_->pty_path();
-        devices_.clear();
-        services_.clear();
-        make_link(sim_->pty_path());
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
     }
     routes::add_routes(*server_, domain_);
     topics_->bind();
     metrics_->bind();
     if (!domain_.device_url.empty()) {
-        domain_.device->start();
-        domain_.device_started = true;
+        device_->connect(domain_.device_url);
     }
     if (auto started = server_->start(); !started) return started;
     log::info("serve.listening", {{"address", options_.address}, {"port", static_cast<int>(server_->port())}});
@@ -132,28 +120,18 @@ Status Appliance::start() {
 }
 
 awaitable<Status> Appliance::connect(std::string url) {
-    if (domain_.sorting->busy()) co_return make_error("job_running", "a job is running; stop it before reconnecting");
-    manual_->abort(make_error("link_down", "the link is being replaced"));
-    if (url == domain_.device_url && !domain_.device_started) {
-        domain_.device->start();
-        domain_.device_started = true;
-        co_return Ok{};
-    }
-    domain_.device->stop();
-    make_link(url);
-    topics_->bind();
-    metrics_->bind();
-    domain_.device->start();
-    domain_.device_started = true;
-    log::info("device.connect", {{"url", url}});
+    if (sorting_->busy()) co_return make_error("job_running", "a job is running; stop it before reconnecting");
+    sorting_->motion().cancel(make_error("link_down", "the link is being replaced"));
+    device_->connect(url);
+    domain_.device_url = std::move(url);
+    log::info("device.connect", {{"url", domain_.device_url}});
     co_return Ok{};
 }
 
 Status Appliance::disconnect() {
-    if (domain_.sorting->busy()) return make_error("job_running", "a job is running; stop it before disconnecting");
-    manual_->abort(make_error("link_down", "disconnected by the operator"));
-    domain_.device->stop();
-    domain_.device_started = false;
+    if (sorting_->busy()) return make_error("job_running", "a job is running; stop it before disconnecting");
+    sorting_->motion().cancel(make_error("link_down", "disconnected by the operator"));
+    device_->stop();
     log::info("device.disconnect", {{"url", domain_.device_url}});
     return Ok{};
 }

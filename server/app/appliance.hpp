@@ -1,16 +1,14 @@
 #pragma once
-// The running appliance: config, store, simulator (with --sim), device, sorting service, the
-// manual motion, the HTTP/WS server and the routes, wired together on one io_context.
+// The running appliance: config, store, simulator (with --sim), device, sorting service (and its
+// motion executor), the HTTP/WS server and the routes, wired together on one io_context.
 #include <boost/asio/awaitable.hpp>
 #include <boost/asio/io_context.hpp>
 #include <memory>
-#include <vector>
 
 #include "api/server.hpp"
 #include "app/app_config.hpp"
 #include "app/serve_options.hpp"
 #include "routes/domain.hpp"
-#include "routes/manual_motion.hpp"
 #include "routes/metrics_feed.hpp"
 #include "routes/topics.hpp"
 #include "sim/sim_host.hpp"
@@ -34,7 +32,6 @@ public:
 private:
     Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
               std::string token);
-    void make_link(const std::string& url);
     boost::asio::awaitable<Status> connect(std::string url);
     Status disconnect();
 
@@ -44,12 +41,11 @@ private:
     std::optional<sim::Scenario> scenario_;
     std::unique_ptr<sim::SimHost> sim_;
     store::Store store_;
-    // Devices and services replaced by a connect to another URL: a request still awaiting one
-    // holds a reference, so they are kept until the appliance ends.
-    std::vector<std::unique_ptr<device::Device>> devices_;
-    std::vector<std::unique_ptr<sorting::SortingService>> services_;
+    // One device and one service for the life of the process: a connect to another URL
+    // replaces the device's link, and taught poses and the baseline stay as the operator left them.
+    std::unique_ptr<device::Device> device_;
+    std::unique_ptr<sorting::SortingService> sorting_;
     routes::Domain domain_;
-    std::unique_ptr<routes::ManualMotion> manual_;
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;
     std::unique_ptr<routes::MetricsFeed> metrics_;

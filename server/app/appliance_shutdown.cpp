@@ -33,11 +33,11 @@ awaitable<void> stop_job(sorting::SortingService& sorting) {
 
 awaitable<void> Appliance::shutdown() {
     log::info("shutdown.begin");
-    co_await stop_job(*domain_.sorting);
+    co_await stop_job(*sorting_);
     if (const auto job = domain_.sorting->current_job())
         log::info("shutdown.job", {{"id", static_cast<long long>(job->id)}, {"status", std::string(sorting::to_string(job->state))}});
     if (domain_.device->state().link == device::LinkState::ready) {
-        if (auto held = co_await manual_->stop(); !held) log::warn("shutdown.hold_failed", {{"code", held.error().code}});
+        if (auto held = co_await sorting_->motion().stop(); !held) log::warn("shutdown.hold_failed", {{"code", held.error().code}});
     }
     server_->stop();
     domain_.device->stop();

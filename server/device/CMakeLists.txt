@@ -6,7 +6,8 @@ pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 add_library(armd_device_codec
     crc16.cpp
     device_messages.cpp
-    line_framing.cpp)
+    line_framing.cpp
+    move_command.cpp)
 target_link_libraries(armd_device_codec PUBLIC armd_common)
 armd_warnings(armd_device_codec)
 

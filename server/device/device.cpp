@@ -13,6 +13,7 @@ Device::~Device() { core_->stop(); }
 
 void Device::start() { core_->start(); }
 void Device::stop() { core_->stop(); }
+void Device::connect(std::string url) { core_->connect(std::move(url)); }
 const DeviceState& Device::state() const { return core_->state(); }
 std::chrono::steady_clock::time_point Device::last_line_written() const { return core_->last_line_written(); }
 Subscription Device::subscribe(StateObserver observer) { return core_->subscribe(std::move(observer)); }
@@ -23,7 +24,7 @@ asio::awaitable<Status> Device::wait_ready(std::chrono::milliseconds timeout) {
     co_return co_await core->wait_ready(timeout);
 }
 
-asio::awaitable<CommandResult> Device::move(std::vector<ServoTarget> group, std::chrono::milliseconds duration) {
+asio::awaitable<CommandResult> Device::move(std::vector<arm::ServoTarget> group, std::chrono::milliseconds duration) {
     const auto core = core_;
     co_return co_await core->move(std::move(group), duration);
 }

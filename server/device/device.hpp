@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "arm/arm_config.hpp"
+#include "arm/servo_target.hpp"
 #include "common/result.hpp"
 #include "device/board_settings.hpp"
 #include "device/command_error.hpp"
@@ -38,12 +39,6 @@ struct DeviceOptions {
     std::size_t ir_capacity = 256;
 };
 
-struct ServoTarget {
-    int channel = 0;
-    int pulse_us = 0;
-    std::optional<int> speed_us_per_s;
-};
-
 struct CommandReply {
     std::vector<std::string> output;  // lines the command printed before its `ok`
 };
@@ -62,6 +57,9 @@ public:
     // Connects and keeps connecting until stop(); a protocol mismatch stops it in `fault`.
     void start();
     void stop();
+    // Ends the current link, if any, and starts one to `url`: the same Device, its subscribers
+    // and its counters serve every board the operator connects to.
+    void connect(std::string url);
 
     const DeviceState& state() const;
     // When the latest command line was handed to the port (its write completed): for measuring
@@ -74,7 +72,7 @@ public:
 
     // One SSC-32 group: all channels start and finish together, over at least `duration`
     // (0 = immediate unless a speed is given). Checked against the limits before it is sent.
-    boost::asio::awaitable<CommandResult> move(std::vector<ServoTarget> group, std::chrono::milliseconds duration);
+    boost::asio::awaitable<CommandResult> move(std::vector<arm::ServoTarget> group, std::chrono::milliseconds duration);
     boost::asio::awaitable<CommandResult> limp(int channel);
     boost::asio::awaitable<CommandResult> hold();
     boost::asio::awaitable<CommandResult> clear_alarm();

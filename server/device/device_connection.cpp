@@ -24,8 +24,10 @@ DeviceCore::DeviceCore(asio::any_io_executor executor, DeviceOptions options, ar
 void DeviceCore::start() {
     if (running_) return;
     running_ = true;
-    asio::co_spawn(executor_, [self = shared_from_this()] { return self->run(); }, asio::detached);
-    asio::co_spawn(executor_, [self = shared_from_this()] { return self->monitor(); }, asio::detached);
+    const auto generation = ++generation_;
+    asio::co_spawn(executor_, [self = shared_from_this(), generation] { return self->run(generation); }, asio::detached);
+    asio::co_spawn(executor_, [self = shared_from_this(), generation] { return self->monitor(generation); },
+                   asio::detached);
 }
 
 void DeviceCore::stop() {
@@ -36,26 +38,32 @@ void DeviceCore::stop() {
     else set_link(LinkState::disconnected, "stopped");
 }
 
+void DeviceCore::connect(std::string url) {
+    stop();
+    options_.url = std::move(url);
+    start();
+}
+
 asio::awaitable<void> DeviceCore::sleep_for(std::chrono::milliseconds delay) {
     backoff_timer_.expires_after(delay);
     boost::system::error_code ec;
     co_await backoff_timer_.async_wait(asio::redirect_error(asio::use_awaitable, ec));
 }
 
-asio::awaitable<void> DeviceCore::run() {
+asio::awaitable<void> DeviceCore::run(std::uint64_t generation) {
     auto backoff = options_.reconnect_initial;
-    while (running_) {
+    while (current(generation)) {
         set_link(LinkState::connecting, "opening " + options_.url);
         auto stream = co_await open_transport(options_.url);
-        if (!running_) break;
+        if (!current(generation)) break;
         if (stream.ok()) {
             const bool reached_ready = co_await run_session(std::move(stream.value()));
             if (reached_ready) backoff = options_.reconnect_initial;
-            if (state_.link == LinkState::fault) running_ = false;
+            if (state_.link == LinkState::fault && current(generation)) running_ = false;
         } else {
             set_link(LinkState::disconnected, stream.error().message);
         }
-        if (!running_) break;
+        if (!current(generation)) break;
         co_await sleep_for(backoff);
         backoff = std::min(backoff * 2, options_.reconnect_max);
     }
@@ -87,13 +95,14 @@ asio::awaitable<bool> DeviceCore::run_session(std::unique_ptr<ByteStream> stream
 
 // The heartbeat and the silence check: a board that says nothing for silence_timeout is gone,
 // whatever the OS says about the port.
-asio::awaitable<void> DeviceCore::monitor() {
+asio::awaitable<void> DeviceCore::monitor(std::uint64_t generation) {
     asio::steady_timer tick(executor_);
     const auto period = std::min<std::chrono::milliseconds>(options_.heartbeat_interval, 50ms);
-    while (running_) {
+    while (current(generation)) {
         tick.expires_after(period);
         boost::system::error_code ec;
         co_await tick.async_wait(asio::redirect_error(asio::use_awaitable, ec));
+        if (!current(generation)) break;
         if (!session_ || session_->banner) continue;  // before the banner, the banner timeout rules
         const auto now = Clock::now();
         if (now - session_->last_line > options_.silence_timeout) {

@@ -38,13 +38,14 @@ public:
 
     void start();
     void stop();
+    void connect(std::string url);
 
     const DeviceState& state() const { return state_; }
     Clock::time_point last_line_written() const { return last_line_written_; }
     Subscription subscribe(StateObserver observer) { return publisher_.subscribe(std::move(observer)); }
 
     boost::asio::awaitable<CommandResult> command(std::string text, bool during_handshake = false);
-    boost::asio::awaitable<CommandResult> move(std::vector<ServoTarget> group, std::chrono::milliseconds duration);
+    boost::asio::awaitable<CommandResult> move(std::vector<arm::ServoTarget> group, std::chrono::milliseconds duration);
     boost::asio::awaitable<Status> emergency_stop();
     boost::asio::awaitable<Result<StatusLine>> query_status();
     boost::asio::awaitable<Status> wait_ready(std::chrono::milliseconds timeout);
@@ -72,9 +73,12 @@ private:
     };
 
     // Connection lifecycle (device_connection.cpp).
-    boost::asio::awaitable<void> run();
+    boost::asio::awaitable<void> run(std::uint64_t generation);
     boost::asio::awaitable<bool> run_session(std::unique_ptr<ByteStream> stream);
-    boost::asio::awaitable<void> monitor();
+    boost::asio::awaitable<void> monitor(std::uint64_t generation);
+    // Whether the loops of start() number `generation` should go on: a stop, or a stop and a
+    // new start while they were suspended, ends them.
+    bool current(std::uint64_t generation) const { return running_ && generation == generation_; }
     boost::asio::awaitable<void> sleep_for(std::chrono::milliseconds delay);
     void open_session(std::unique_ptr<ByteStream> stream);
     void link_lost(const std::string& reason);
@@ -119,6 +123,7 @@ private:
     StatePublisher publisher_;
 
     bool running_ = false;
+    std::uint64_t generation_ = 0;
     std::shared_ptr<Session> session_;
     boost::asio::steady_timer backoff_timer_;
     boost::asio::steady_timer reply_timer_;

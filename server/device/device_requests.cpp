@@ -3,6 +3,7 @@
 #include <set>
 
 #include "device/device_core.hpp"
+#include "device/move_command.hpp"
 
 namespace armd::device {
 
@@ -112,7 +113,7 @@ std::optional<Status> unless_down(const DeviceState& s, LinkState allowed = Link
     return Status(make_error(errors::link_down, "link " + std::string(to_string(s.link)) + ": " + s.reason));
 }
 
-Status check_group(const std::vector<ServoTarget>& group, const BoardSettings& settings) {
+Status check_group(const std::vector<arm::ServoTarget>& group, const BoardSettings& settings) {
     if (group.empty()) return make_error(errors::invalid_argument, "empty move group");
     std::set<int> seen;
     for (const auto& t : group) {
@@ -125,23 +126,16 @@ Status check_group(const std::vector<ServoTarget>& group, const BoardSettings& s
             return make_error(errors::invalid_argument, "channel " + std::to_string(t.channel) + ": pulse " +
                                                             std::to_string(t.pulse_us) + " us outside " +
                                                             std::to_string(l.min_us) + ".." + std::to_string(l.max_us));
-        if (t.speed_us_per_s && *t.speed_us_per_s <= 0)
-            return make_error(errors::invalid_argument, "speed must be > 0");
+        if (t.speed_us_per_s < 0) return make_error(errors::invalid_argument, "speed must not be negative");
     }
     return Ok{};
 }
 
 }  // namespace
 
-asio::awaitable<CommandResult> DeviceCore::move(std::vector<ServoTarget> group, std::chrono::milliseconds duration) {
+asio::awaitable<CommandResult> DeviceCore::move(std::vector<arm::ServoTarget> group, std::chrono::milliseconds duration) {
     if (auto checked = check_group(group, options_.settings); !checked) co_return checked.error();
-    std::string line;
-    for (const auto& t : group) {
-        line += "#" + std::to_string(t.channel) + "P" + std::to_string(t.pulse_us);
-        if (t.speed_us_per_s) line += "S" + std::to_string(*t.speed_us_per_s);
-    }
-    if (duration.count() > 0) line += "T" + std::to_string(duration.count());
-    co_return co_await command(std::move(line));
+    co_return co_await command(move_command(group, duration));
 }
 
 asio::awaitable<Status> DeviceCore::emergency_stop() {

@@ -8,7 +8,6 @@ add_library(armd_motion STATIC
     motion_model.cpp
     motion_plan.cpp
     pick_place.cpp
-    power_schedule.cpp
-    wire_command.cpp)
+    power_schedule.cpp)
 target_link_libraries(armd_motion PUBLIC armd_arm armd_common)
 armd_warnings(armd_motion)

@@ -7,7 +7,7 @@ namespace armd::motion {
 
 arm::ChannelSet MotionStep::channels() const {
     arm::ChannelSet set;
-    for (const ChannelTarget& t : targets) set.set(static_cast<std::size_t>(t.channel));
+    for (const arm::ServoTarget& t : targets) set.set(static_cast<std::size_t>(t.channel));
     return set;
 }
 

@@ -9,20 +9,15 @@
 // then, however fast or slow the real servos turn out to be.
 #include <vector>
 
+#include "arm/servo_target.hpp"
 #include "arm/supply.hpp"
 #include "motion/arm_state.hpp"
 
 namespace armd::motion {
 
-struct ChannelTarget {
-    int channel = 0;
-    int pulse_us = 0;
-    int speed_us_per_s = 0;   // the channel's S; 0 when the group's duration sets the pace
-};
-
 // One firmware group: its channels start together and finish together.
 struct MotionStep {
-    std::vector<ChannelTarget> targets;
+    std::vector<arm::ServoTarget> targets;
     int duration_ms = 0;      // the group's T; 0 when each channel's S sets the pace
     arm::ChannelSet after;    // issue once these channels have finished their earlier steps
     double start_s = 0.0;     // expected offsets from the plan's start, for progress and benches

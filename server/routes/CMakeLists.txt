@@ -7,7 +7,6 @@ add_library(armd_routes STATIC
     arm_routes.cpp
     body.cpp
     connection_routes.cpp
-    continuous_jog.cpp
     domain_json.cpp
     estop_routes.cpp
     history_query.cpp
@@ -15,7 +14,6 @@ add_library(armd_routes STATIC
     http_errors.cpp
     job_routes.cpp
     jog_routes.cpp
-    manual_motion.cpp
     metrics_feed.cpp
     move_routes.cpp
     pose_routes.cpp

@@ -1,7 +1,7 @@
 #pragma once
-// What the routes translate to: the domain objects of one running appliance. The app owns them
-// and fills this in; the device and the sorting service are replaced when the operator connects
-// to another URL, so routes read them through this struct on every request, never keep them.
+// What the routes translate to: the domain objects of one running appliance, each living as long
+// as the process. The app owns them and fills this in; connecting to another URL replaces only
+// the device's link.
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/awaitable.hpp>
 #include <filesystem>
@@ -20,8 +20,6 @@
 
 namespace armd::routes {
 
-class ManualMotion;
-
 struct Domain {
     boost::asio::any_io_executor executor;
     arm::ArmConfig arm;
@@ -30,9 +28,8 @@ struct Domain {
     store::Store* store = nullptr;
     device::Device* device = nullptr;
     sorting::SortingService* sorting = nullptr;
-    ManualMotion* manual = nullptr;
+    sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
     std::string device_url;  // what the device connects to (or last connected to)
-    bool device_started = false;
     // The table as the page draws it: sorting area, bins, placement areas.
     nlohmann::json layout = nlohmann::json::object();
     // The simulator's ground truth; empty unless the app runs the simulator.

@@ -1,7 +1,6 @@
 // POST /api/estop (any authenticated client) and POST /api/estop/reset (the lease holder).
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
-#include "routes/manual_motion.hpp"
 #include "routes/route_groups.hpp"
 
 namespace armd::routes {
@@ -15,7 +14,6 @@ const json kEstopSchema = {{"type", "object"},
                            {"properties", {{"device", {{"type", "object"}}}, {"job", {{"type", {"object", "null"}}}}}}};
 
 awaitable<api::Response> estop(Domain& d) {
-    d.manual->abort(make_error("stopped", "emergency stop"));
     auto stopped = co_await d.sorting->emergency_stop();
     if (!stopped) co_return domain_error(stopped.error());
     const auto& job = *stopped;

@@ -1,15 +1,13 @@
 // POST /api/jog, /api/jog/continuous, /api/jog/keepalive, /api/jog/stop, /api/jog/cartesian.
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "arm/kinematics.hpp"
-#include "motion/cartesian_path.hpp"
+#include "common/units.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
 #include "routes/joint_names.hpp"
-#include "routes/manual_motion.hpp"
 #include "routes/route_groups.hpp"
 
 namespace armd::routes {
@@ -18,8 +16,6 @@ using boost::asio::awaitable;
 using nlohmann::json;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const json kJoint = {{"type", "string"}, {"enum", {"base", "shoulder", "elbow", "wrist", "wrist_rotate", "gripper"}}};
 const json kJogSchema = {{"type", "object"},
@@ -81,7 +77,7 @@ awaitable<api::Response> jog(Domain& d, api::RequestContext& ctx) {
     if (!body) co_return domain_error(body.error());
     const auto joint = joint_field(**body);
     if (!joint) co_return bad_request(joint.error());
-    auto state = d.manual->current();
+    auto state = d.motion_exec->current();
     if (!state) co_return domain_error(state.error());
     const bool gripper = *joint == kGripper;
     const double now = gripper ? state->gripper_width_m * 1000 : state->q[*joint] / kDeg;
@@ -93,7 +89,7 @@ awaitable<api::Response> jog(Domain& d, api::RequestContext& ctx) {
     } else {
         state->q[*joint] = *target * kDeg;
     }
-    if (auto moved = co_await d.manual->move_to(*state); !moved) co_return domain_error(moved.error());
+    if (auto moved = co_await d.motion_exec->move_to(*state); !moved) co_return domain_error(moved.error());
     co_return api::json_response(arm_json(d.arm, d.device->state()));
 }
 
@@ -110,22 +106,22 @@ awaitable<api::Response> jog_continuous(Domain& d, api::RequestContext& ctx) {
     const double speed = optional_number(**body, "speed_deg_s", error).value_or(20.0);
     if (!error.code.empty()) co_return bad_request(error);
     if (speed <= 0) co_return bad_request(field_error("speed_deg_s", "must be positive"));
-    if (auto started = co_await d.manual->start_continuous({*joint, static_cast<int>(*direction), speed}); !started)
+    if (auto started = co_await d.motion_exec->start_continuous({*joint, static_cast<int>(*direction), speed}); !started)
         co_return domain_error(started.error());
     // From the parsed request to its move line's write to the port (the latest line written, so
     // never less): the command path the bench holds to its goal.
     const std::chrono::duration<double, std::milli> to_wire = d.device->last_line_written() - received;
     co_return api::json_response(
-        {{"active", true}, {"deadman_ms", ManualMotion::kDeadman.count()}, {"serial_write_ms", to_wire.count()}});
+        {{"active", true}, {"deadman_ms", sorting::MotionExecutor::kDeadman.count()}, {"serial_write_ms", to_wire.count()}});
 }
 
 api::Response keepalive(Domain& d) {
-    if (!d.manual->keepalive()) return api::error_response(409, "no_jog", "no continuous jog is running");
-    return api::json_response({{"active", true}, {"deadman_ms", ManualMotion::kDeadman.count()}});
+    if (!d.motion_exec->keepalive()) return api::error_response(409, "no_jog", "no continuous jog is running");
+    return api::json_response({{"active", true}, {"deadman_ms", sorting::MotionExecutor::kDeadman.count()}});
 }
 
 awaitable<api::Response> stop(Domain& d) {
-    if (auto stopped = co_await d.manual->stop(); !stopped) co_return domain_error(stopped.error());
+    if (auto stopped = co_await d.motion_exec->stop(); !stopped) co_return domain_error(stopped.error());
     co_return api::json_response(arm_json(d.arm, d.device->state()));
 }
 
@@ -138,14 +134,12 @@ awaitable<api::Response> jog_cartesian(Domain& d, api::RequestContext& ctx) {
     const double dz = optional_number(**body, "dz_mm", error).value_or(0);
     const double dpitch = optional_number(**body, "dpitch_deg", error).value_or(0);
     if (!error.code.empty()) co_return bad_request(error);
-    const auto state = d.manual->current();
+    const auto state = d.motion_exec->current();
     if (!state) co_return domain_error(state.error());
     arm::Pose target = arm::grip_pose(d.arm.geometry, state->q);
-    target.position_m += Eigen::Vector3d(dx, dy, dz) / 1000;
+    target.position_m += Eigen::Vector3d(dx, dy, dz) * kMm;
     target.pitch_rad += dpitch * kDeg;
-    auto plan = motion::plan_straight_line(d.motion, *state, target);
-    if (!plan) co_return domain_error(plan.error());
-    if (auto moved = co_await d.manual->run(std::move(*plan)); !moved) co_return domain_error(moved.error());
+    if (auto moved = co_await d.motion_exec->move_straight(target); !moved) co_return domain_error(moved.error());
     co_return api::json_response(arm_json(d.arm, d.device->state()));
 }
 

@@ -9,7 +9,7 @@ namespace armd::routes {
 class MetricsFeed {
 public:
     MetricsFeed(api::Metrics& metrics, Domain& domain);
-    // (Re)subscribes to the current device and sorting service.
+    // Subscribes to the device and the sorting service, once.
     void bind();
 
 private:

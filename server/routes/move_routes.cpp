@@ -1,12 +1,11 @@
 // POST /api/move/joints, /api/move/pose and /api/gripper.
 #include <cmath>
-#include <numbers>
 
 #include "arm/inverse_kinematics.hpp"
+#include "common/units.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
-#include "routes/manual_motion.hpp"
 #include "routes/route_groups.hpp"
 
 namespace armd::routes {
@@ -15,8 +14,6 @@ using boost::asio::awaitable;
 using nlohmann::json;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const json kArmSchema = {{"type", "object"},
                          {"properties", {{"joints", {{"type", "array"}}}, {"gripper", {{"type", "object"}}}, {"pose", {{"type", "object"}}}}}};
@@ -43,13 +40,7 @@ const json kGripperSchema = {{"type", "object"},
 // nearest to it, and a limp gripper keeps the start pose's opening.
 motion::ArmState reference_state(const Domain& d) {
     const auto& start = d.sorting->config().poses.start;
-    motion::ArmState ref{start.q, start.gripper_width_m};
-    const auto& s = d.device->state();
-    for (int i = 0; i < arm::kJointCount; ++i) {
-        if (const auto& q = s.joint_rad[static_cast<std::size_t>(i)]) ref.q[i] = *q;
-    }
-    if (s.gripper_width_m) ref.gripper_width_m = *s.gripper_width_m;
-    return ref;
+    return d.motion_exec->known_or({start.q, start.gripper_width_m});
 }
 
 Result<arm::JointVector> angles_field(const Domain& d, const json& body) {
@@ -82,7 +73,7 @@ awaitable<api::Response> move_joints(Domain& d, api::RequestContext& ctx) {
     const auto gripper_mm = optional_number(**body, "gripper_mm", error);
     if (!error.code.empty()) co_return bad_request(error);
     motion::ArmState target{*q, gripper_mm ? *gripper_mm / 1000 : reference_state(d).gripper_width_m};
-    co_return co_await moved(d, co_await d.manual->move_to(target));
+    co_return co_await moved(d, co_await d.motion_exec->move_to(target));
 }
 
 Result<arm::Pose> pose_field(const json& body) {
@@ -111,7 +102,7 @@ awaitable<api::Response> move_pose(Domain& d, api::RequestContext& ctx) {
     const auto q = arm::solve_ik(d.arm, *pose, target.q);
     if (!q) co_return domain_error(q.error());
     target.q = *q;
-    co_return co_await moved(d, co_await d.manual->move_to(target));
+    co_return co_await moved(d, co_await d.motion_exec->move_to(target));
 }
 
 Result<double> gripper_width(const Domain& d, const json& body) {
@@ -133,7 +124,7 @@ awaitable<api::Response> gripper(Domain& d, api::RequestContext& ctx) {
     if (!body) co_return domain_error(body.error());
     const auto width = gripper_width(d, **body);
     if (!width) co_return bad_request(width.error());
-    co_return co_await moved(d, co_await d.manual->move_gripper(*width));
+    co_return co_await moved(d, co_await d.motion_exec->move_gripper(*width));
 }
 
 }  // namespace

@@ -1,11 +1,24 @@
 #include "routes/topics.hpp"
 
 #include "routes/domain_json.hpp"
-#include "routes/manual_motion.hpp"
 
 namespace armd::routes {
 
 using nlohmann::json;
+
+namespace {
+
+json carried_json(const sorting::CarriedObjectEvent& c) {
+    json out = {{"job_id", c.job_id},
+                {"from_job_id", c.from_job_id},
+                {"phase", std::string(store::to_string(c.phase))},
+                {"fate", std::string(sorting::to_string(c.fate))},
+                {"height_mm", c.height_m * 1000}};
+    if (c.object_id) out["object_id"] = *c.object_id;
+    return out;
+}
+
+}  // namespace
 
 Topics::Topics(api::Server& server, Domain& domain) : server_(server), d_(domain) {
     auto& hub = server_.hub();
@@ -14,6 +27,7 @@ Topics::Topics(api::Server& server, Domain& domain) : server_(server), d_(domain
     hub.add_topic("link", api::TopicKind::event);
     hub.add_topic("job", api::TopicKind::event);
     hub.add_topic("object", api::TopicKind::event);
+    hub.add_topic("carried_object", api::TopicKind::event);
     server_.on_ws_message("jog_keepalive", [this](api::WsContext& ws, const json& message) { keepalive(ws, message); });
 }
 
@@ -26,6 +40,9 @@ void Topics::bind() {
     });
     objects_ = d_.sorting->subscribe_objects([this](const store::SortedObject& object) {
         (void)server_.hub().publish("object", object_json(object));
+    });
+    carried_ = d_.sorting->subscribe_carried([this](const sorting::CarriedObjectEvent& carried) {
+        (void)server_.hub().publish("carried_object", carried_json(carried));
     });
 }
 
@@ -59,7 +76,7 @@ void Topics::keepalive(api::WsContext& ws, const json& message) {
         return;
     }
     server_.lease().renew(id->get<std::string>(), now);
-    if (!d_.manual->keepalive()) ws.reply({{"type", "jog_keepalive"}, {"active", false}});
+    if (!d_.motion_exec->keepalive()) ws.reply({{"type", "jog_keepalive"}, {"active", false}});
 }
 
 }  // namespace armd::routes

@@ -1,8 +1,9 @@
 #pragma once
 // The WebSocket topics of docs/rest.md fed from the domain's events: `ir` (each sample),
 // `joints` (when a pulse or moving flag changes), `link` (state changes), `job` (every
-// transition), `object` (each sorted object); `lease` is the server's own. Also the
-// `jog_keepalive` message. bind() again after the app replaces the device or the service.
+// transition), `object` (each sorted object), `carried_object` (an object found in the jaws at
+// a job's start); `lease` is the server's own. Also the `jog_keepalive` message. bind() once:
+// the device and the service live as long as the process.
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,7 @@ private:
     device::Subscription device_;
     device::Subscription jobs_;
     device::Subscription objects_;
+    device::Subscription carried_;
     nlohmann::json last_joints_;
     std::optional<device::LinkState> last_link_;
 };

@@ -5,16 +5,18 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(armd_sorting STATIC
     baseline_calibration.cpp
+    cancel_token.cpp
     carried_fate.cpp
     classifier.cpp
     config_fields.cpp
+    continuous_jog.cpp
     destinations.cpp
     job.cpp
     job_recovery.cpp
     job_runner.cpp
-    job_signal.cpp
     json_sections.cpp
     measurement.cpp
+    motion_executor.cpp
     plan_runner.cpp
     sensor_reading.cpp
     sort_cycle.cpp

@@ -8,7 +8,7 @@ boost::asio::awaitable<Result<double>> measure_baseline(SortContext context) {
     SortCycle cycle(context);
     if (auto at = co_await cycle.go_to_measure_pose(); !at) co_return at.error();
     const auto& settings = context.config.settings;
-    auto reading = co_await take_reading(context.device, context.signal, context.sensor, settings.measurement);
+    auto reading = co_await take_reading(context.device, context.claim.token, context.sensor, settings.measurement);
     if (!reading) co_return reading.error();
     if (reading->distance.range != sensor::Range::in_range)
         co_return make_error("baseline_out_of_range",

@@ -1,11 +1,11 @@
-#include "sorting/job_signal.hpp"
+#include "sorting/cancel_token.hpp"
 
 #include <boost/asio/redirect_error.hpp>
 #include <boost/asio/use_awaitable.hpp>
 
 namespace armd::sorting {
 
-boost::asio::awaitable<bool> JobSignal::wait(std::chrono::steady_clock::time_point deadline) {
+boost::asio::awaitable<bool> CancelToken::wait(std::chrono::steady_clock::time_point deadline) {
     if (!pending_) {
         timer_.expires_at(deadline);
         waiting_ = true;
@@ -16,13 +16,13 @@ boost::asio::awaitable<bool> JobSignal::wait(std::chrono::steady_clock::time_poi
     co_return std::exchange(pending_, false);
 }
 
-void JobSignal::notify() {
+void CancelToken::notify() {
     pending_ = true;
     if (waiting_) timer_.cancel();
 }
 
-void JobSignal::abort(Error why) {
-    if (!aborted_) aborted_ = std::move(why);
+void CancelToken::cancel(Error why) {
+    if (!cancelled_) cancelled_ = std::move(why);
     notify();
 }
 

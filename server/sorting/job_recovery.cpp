@@ -1,5 +1,6 @@
 // The start of every job: an object an earlier job left in the jaws is dealt with before anything
-// else moves, so that it ends where its record says, and its record says where it ended.
+// else moves, so that it ends where its record says, and its record says where it ended. What the
+// job found, and what it does with it, is published before anything moves.
 #include "common/log.hpp"
 #include "sorting/carried_fate.hpp"
 #include "sorting/job_runner.hpp"
@@ -24,6 +25,8 @@ awaitable<Status> JobRunner::finish_carried() {
                                      {"from_job", (*carried)->measured.job_id},
                                      {"phase", to_string((*carried)->phase)},
                                      {"fate", to_string(fate)}});
+    events_.carried({snapshot_.id, (*carried)->measured.job_id, (*carried)->phase, fate, (*carried)->placed_id,
+                     (*carried)->measured.height_m});
     switch (fate) {
         case CarriedFate::forget: co_return store_.end_carry();
         case CarriedFate::lost: co_return record_lost(**carried);

@@ -49,7 +49,7 @@ Status JobRunner::resume() {
     if (snapshot_.state != JobState::pausing && snapshot_.state != JobState::paused)
         return invalid_transition(snapshot_.state, "resume");
     set_state(JobState::running);
-    ctx_.signal.notify();
+    ctx_.claim.token.notify();
     return Ok{};
 }
 
@@ -58,11 +58,11 @@ Status JobRunner::stop() {
         snapshot_.state != JobState::paused)
         return invalid_transition(snapshot_.state, "stop");
     set_state(JobState::stopping);
-    ctx_.signal.notify();
+    ctx_.claim.token.notify();
     return Ok{};
 }
 
-void JobRunner::abort(Error why) { ctx_.signal.abort(std::move(why)); }
+void JobRunner::abort(Error why) { ctx_.claim.token.cancel(std::move(why)); }
 
 void JobRunner::set_state(JobState state) {
     snapshot_.state = state;
@@ -88,8 +88,8 @@ void JobRunner::finish(JobState state, std::string message) {
 
 awaitable<void> JobRunner::run() {
     const Status ended = co_await sort_objects();
-    if (ctx_.signal.aborted()) {
-        finish(JobState::aborted, ctx_.signal.aborted()->message);
+    if (ctx_.claim.token.cancelled()) {
+        finish(JobState::aborted, ctx_.claim.token.cancelled()->message);
     } else if (!ended) {
         finish(final_state(ended.error()), ended.error().code == "area_full" ? ended.error().message : describe(ended.error()));
     } else if (completed_) {
@@ -105,11 +105,11 @@ bool JobRunner::done_counting() const {
 
 awaitable<Status> JobRunner::safe_point() {
     if (snapshot_.state == JobState::pausing) set_state(JobState::paused);
-    while (snapshot_.state == JobState::paused && !ctx_.signal.aborted()) {
+    while (snapshot_.state == JobState::paused && !ctx_.claim.token.cancelled()) {
         set_phase(JobPhase::idle);
-        co_await ctx_.signal.wait(std::chrono::steady_clock::time_point::max());
+        co_await ctx_.claim.token.wait(std::chrono::steady_clock::time_point::max());
     }
-    if (ctx_.signal.aborted()) co_return *ctx_.signal.aborted();
+    if (ctx_.claim.token.cancelled()) co_return *ctx_.claim.token.cancelled();
     co_return Ok{};
 }
 

@@ -7,8 +7,10 @@
 // leaves a record the next job finishes (docs/sorting.md, "An object in the jaws").
 #include <boost/asio/awaitable.hpp>
 #include <functional>
+#include <optional>
 
 #include "common/result.hpp"
+#include "sorting/carried_fate.hpp"
 #include "sorting/destinations.hpp"
 #include "sorting/job.hpp"
 #include "sorting/sort_cycle.hpp"
@@ -16,9 +18,20 @@
 
 namespace armd::sorting {
 
+// An object an earlier job left in the jaws, found when a job starts, and what this job does with it.
+struct CarriedObjectEvent {
+    std::int64_t job_id = 0;       // the job that found it
+    std::int64_t from_job_id = 0;  // the job that picked it
+    store::CarryPhase phase = store::CarryPhase::picked;
+    CarriedFate fate = CarriedFate::forget;
+    std::optional<std::int64_t> object_id;  // its placed row, once one was written
+    double height_m = 0.0;                  // as measured before the pick
+};
+
 struct JobEvents {
     std::function<void(const JobSnapshot&)> transition;
     std::function<void(const store::SortedObject&)> object;
+    std::function<void(const CarriedObjectEvent&)> carried;
 };
 
 class JobRunner {

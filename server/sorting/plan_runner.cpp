@@ -34,30 +34,20 @@ private:
     std::array<std::uint64_t, arm::kChannelCount> issued_at_{};
 };
 
-std::vector<device::ServoTarget> group_of(const motion::MotionStep& step) {
-    std::vector<device::ServoTarget> group;
-    for (const auto& t : step.targets) {
-        device::ServoTarget target{t.channel, t.pulse_us, std::nullopt};
-        if (t.speed_us_per_s > 0) target.speed_us_per_s = t.speed_us_per_s;
-        group.push_back(target);
-    }
-    return group;
-}
-
 // A safety net only: several times the plan, plus the link's worst reply and report latency.
 Clock::time_point deadline_for(const motion::MotionPlan& plan) {
     return Clock::now() + std::chrono::milliseconds(static_cast<long>(plan.duration_s() * 4000)) +
            std::chrono::seconds(5);
 }
 
-// Until the channels have finished, or the job is aborted, the device fails, or the deadline.
-boost::asio::awaitable<Status> wait_channels(device::Device& device, JobSignal& signal, const ChannelTracker& tracker,
+// Until the channels have finished, or the token is cancelled, the device fails, or the deadline.
+boost::asio::awaitable<Status> wait_channels(device::Device& device, CancelToken& token, const ChannelTracker& tracker,
                                              arm::ChannelSet channels, Clock::time_point deadline) {
     for (;;) {
-        if (signal.aborted()) co_return *signal.aborted();
+        if (token.cancelled()) co_return *token.cancelled();
         if (auto fault = device_fault(device.state())) co_return *fault;
         if (tracker.finished(channels)) co_return Ok{};
-        if (!co_await signal.wait(deadline) && Clock::now() >= deadline)
+        if (!co_await token.wait(deadline) && Clock::now() >= deadline)
             co_return make_error(device::errors::timeout, "a move took far longer than planned");
     }
 }
@@ -75,7 +65,7 @@ std::optional<Error> device_fault(const device::DeviceState& state) {
     return std::nullopt;
 }
 
-boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, JobSignal& signal,
+boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, CancelToken& token,
                                                     const motion::MotionPlan& plan) {
     ChannelTracker tracker;
     PlanReport report;
@@ -87,16 +77,16 @@ boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, JobS
                 report.ir_raw.push_back(sample.raw);
             ir_seen = s.ir.total();
         }
-        signal.notify();
+        token.notify();
     });
     const auto deadline = deadline_for(plan);
     for (const auto& step : plan.steps) {
-        if (auto ready = co_await wait_channels(device, signal, tracker, step.after, deadline); !ready) co_return ready.error();
-        auto sent = co_await device.move(group_of(step), std::chrono::milliseconds(step.duration_ms));
+        if (auto ready = co_await wait_channels(device, token, tracker, step.after, deadline); !ready) co_return ready.error();
+        auto sent = co_await device.move(step.targets, std::chrono::milliseconds(step.duration_ms));
         if (!sent) co_return sent.error();
         tracker.issued(step.channels(), device.state().counters.status_reports);
     }
-    if (auto done = co_await wait_channels(device, signal, tracker, plan.channels(), deadline); !done) co_return done.error();
+    if (auto done = co_await wait_channels(device, token, tracker, plan.channels(), deadline); !done) co_return done.error();
     co_return report;
 }
 

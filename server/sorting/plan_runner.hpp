@@ -9,7 +9,7 @@
 #include "common/result.hpp"
 #include "device/device.hpp"
 #include "motion/motion_plan.hpp"
-#include "sorting/job_signal.hpp"
+#include "sorting/cancel_token.hpp"
 
 namespace armd::sorting {
 
@@ -19,9 +19,10 @@ struct PlanReport {
 };
 
 // Error codes: those of Device::move, "link_down" (the link left ready), "stopped" (the firmware
-// went to Estop or Alarm), "aborted" (the job signal's abort; its message), "timeout" (the plan
-// took far longer than planned: a servo or the link is failing).
-boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, JobSignal& signal,
+// went to Estop or Alarm), the token's cancel (its code and message), "timeout" (the plan took
+// far longer than planned: a servo or the link is failing). The motion executor is its one
+// caller: jobs and the operator's moves go through it.
+boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, CancelToken& token,
                                                     const motion::MotionPlan& plan);
 
 // Between plans: an error if the link is down or the firmware stopped, else nothing.

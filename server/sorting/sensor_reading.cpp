@@ -9,7 +9,7 @@ std::string mm(double m) { return std::to_string(static_cast<int>(std::lround(m 
 
 }  // namespace
 
-boost::asio::awaitable<Result<Reading>> take_reading(device::Device& device, JobSignal& signal,
+boost::asio::awaitable<Result<Reading>> take_reading(device::Device& device, CancelToken& token,
                                                      const sensor::SensorModel& sensor,
                                                      const MeasurementSettings& settings) {
     const auto count = static_cast<std::size_t>(settings.settle_samples + settings.samples);
@@ -18,7 +18,7 @@ boost::asio::awaitable<Result<Reading>> take_reading(device::Device& device, Job
     Reading last;
     for (int attempt = 0; attempt < settings.attempts; ++attempt) {
         auto samples = co_await device.wait_ir_samples(count, timeout);
-        if (signal.aborted()) co_return *signal.aborted();
+        if (token.cancelled()) co_return *token.cancelled();
         if (!samples) co_return samples.error();
         const auto kept = std::span(*samples).subspan(static_cast<std::size_t>(settings.settle_samples));
         last = summarize(kept, sensor, settings);

@@ -6,14 +6,14 @@
 #include "common/result.hpp"
 #include "device/device.hpp"
 #include "sensor/sensor_config.hpp"
-#include "sorting/job_signal.hpp"
+#include "sorting/cancel_token.hpp"
 #include "sorting/measurement.hpp"
 
 namespace armd::sorting {
 
 // Error codes: "sensor_noisy" (no trustworthy reading in settings.attempts tries; the message
 // gives the spread), "aborted", those of Device::wait_ir_samples.
-boost::asio::awaitable<Result<Reading>> take_reading(device::Device& device, JobSignal& signal,
+boost::asio::awaitable<Result<Reading>> take_reading(device::Device& device, CancelToken& token,
                                                      const sensor::SensorModel& sensor,
                                                      const MeasurementSettings& settings);
 

@@ -3,11 +3,9 @@
 
 #include "arm/kinematics.hpp"
 #include "motion/cartesian_path.hpp"
-#include "motion/channel_pulses.hpp"
 #include "motion/joint_move.hpp"
 #include "motion/pick_place.hpp"
 #include "sorting/classifier.hpp"
-#include "sorting/plan_runner.hpp"
 #include "sorting/sensor_reading.hpp"
 
 namespace armd::sorting {
@@ -24,21 +22,6 @@ Eigen::Vector3d sensor_hit(const arm::ArmConfig& arm, const arm::JointVector& q)
     return ray.origin_m + t * ray.direction;
 }
 
-// One channel after another, each alone and immediate: the firmware does not know where an
-// uncommanded servo is, so no ramp (and no current schedule) can be planned for it.
-motion::MotionPlan one_by_one(const std::vector<std::pair<int, int>>& channel_pulses) {
-    motion::MotionPlan plan;
-    int previous = -1;
-    for (const auto& [channel, pulse] : channel_pulses) {
-        motion::MotionStep step;
-        step.targets.push_back({channel, pulse, 0});
-        if (previous >= 0) step.after.set(static_cast<std::size_t>(previous));
-        plan.steps.push_back(step);
-        previous = channel;
-    }
-    return plan;
-}
-
 }  // namespace
 
 SortCycle::SortCycle(SortContext context)
@@ -46,7 +29,7 @@ SortCycle::SortCycle(SortContext context)
 
 awaitable<Status> SortCycle::run(Result<motion::MotionPlan> plan, const char* what) {
     if (!plan) co_return make_error(plan.error().code, std::string(what) + ": " + plan.error().message);
-    auto report = co_await run_plan(ctx_.device, ctx_.signal, *plan);
+    auto report = co_await ctx_.motion.run(ctx_.claim, *plan);
     if (!report) co_return make_error(report.error().code, std::string(what) + ": " + report.error().message);
     state_ = plan->end;
     for (const int raw : report->ir_raw) {
@@ -59,26 +42,16 @@ awaitable<Status> SortCycle::run(Result<motion::MotionPlan> plan, const char* wh
 }
 
 awaitable<Status> SortCycle::move_unknown_channels() {
-    const auto start = pose_state(ctx_.config.poses.start);
-    const auto pulses = motion::channel_pulses(ctx_.model.arm, start);
-    if (!pulses) co_return pulses.error();
-    std::vector<std::pair<int, int>> unknown;
-    const auto& now = ctx_.device.state().pulses_us;
-    for (int ch = 0; ch < arm::kChannelCount; ++ch) {
-        if (now[static_cast<std::size_t>(ch)] == 0) unknown.emplace_back(ch, (*pulses)[static_cast<std::size_t>(ch)]);
-    }
-    if (unknown.empty()) co_return Ok{};
-    co_return co_await run(one_by_one(unknown), "first move of uncommanded servos");
+    auto first = ctx_.motion.first_moves(pose_state(ctx_.config.poses.start));
+    if (!first) co_return first.error();
+    if (first->steps.empty()) co_return Ok{};
+    co_return co_await run(std::move(*first), "first move of uncommanded servos");
 }
 
 Status SortCycle::sync_with_device() {
-    const auto& s = ctx_.device.state();
-    for (int i = 0; i < arm::kJointCount; ++i) {
-        if (!s.joint_rad[static_cast<std::size_t>(i)] || !s.gripper_width_m)
-            return make_error("position_unknown", "the device does not report every joint's position");
-        state_.q[i] = *s.joint_rad[static_cast<std::size_t>(i)];
-    }
-    state_.gripper_width_m = *s.gripper_width_m;
+    auto now = ctx_.motion.current();
+    if (!now) return now.error();
+    state_ = *now;
     return Ok{};
 }
 
@@ -95,7 +68,7 @@ awaitable<Status> SortCycle::go_to_measure_pose() {
 
 awaitable<Result<Look>> SortCycle::look() {
     const auto& settings = ctx_.config.settings;
-    auto low = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, settings.measurement);
+    auto low = co_await take_reading(ctx_.device, ctx_.claim.token, ctx_.sensor, settings.measurement);
     if (!low) co_return low.error();
     Look look{*low, std::nullopt};
     if (!occupied(*low, settings.thresholds)) co_return look;
@@ -106,7 +79,7 @@ awaitable<Result<Look>> SortCycle::look() {
         if (auto raised = co_await run(motion::plan_straight_line(ctx_.model, state_, up), "raise to re-measure");
             !raised)
             co_return raised.error();
-        auto high = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, settings.measurement);
+        auto high = co_await take_reading(ctx_.device, ctx_.claim.token, ctx_.sensor, settings.measurement);
         if (!high) co_return high.error();
         object.reading = *high;
         object.raised = true;
@@ -145,7 +118,7 @@ awaitable<Result<bool>> SortCycle::area_cleared() {
     if (auto moved = co_await run(motion::plan_joint_move(ctx_.model, state_, measure), "to the measure pose");
         !moved)
         co_return moved.error();
-    auto reading = co_await take_reading(ctx_.device, ctx_.signal, ctx_.sensor, ctx_.config.settings.measurement);
+    auto reading = co_await take_reading(ctx_.device, ctx_.claim.token, ctx_.sensor, ctx_.config.settings.measurement);
     if (!reading) co_return reading.error();
     co_return !occupied(*reading, ctx_.config.settings.thresholds);
 }

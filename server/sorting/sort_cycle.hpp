@@ -14,16 +14,19 @@
 #include "motion/pick_place.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/destinations.hpp"
-#include "sorting/job_signal.hpp"
 #include "sorting/measurement.hpp"
+#include "sorting/motion_executor.hpp"
 #include "sorting/sensor_watch.hpp"
 #include "sorting/sorting_config.hpp"
 
 namespace armd::sorting {
 
+// A job's (or the calibration's) view of the arm: its moves run through the executor under the
+// claim it holds for its whole life, and every wait is cancelled by the claim's token.
 struct SortContext {
     device::Device& device;
-    JobSignal& signal;
+    MotionExecutor& motion;
+    MotionClaim& claim;
     const motion::MotionModel& model;
     const sensor::SensorModel& sensor;
     const SortingConfig& config;

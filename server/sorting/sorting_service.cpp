@@ -9,17 +9,17 @@
 #include "common/log.hpp"
 #include "sorting/baseline_calibration.hpp"
 #include "sorting/job_runner.hpp"
-#include "sorting/plan_runner.hpp"
 
 namespace armd::sorting {
 namespace {
 
 using boost::asio::awaitable;
 
-// The coroutine owns what the job needs beyond the service: its runner and its signal.
-awaitable<void> run_job(std::shared_ptr<JobRunner> runner, std::shared_ptr<JobSignal> signal) {
+// The coroutine owns what the job needs beyond the service: its runner and its claim on the arm,
+// released when the job has ended.
+awaitable<void> run_job(std::shared_ptr<JobRunner> runner, std::shared_ptr<MotionClaim> claim) {
     co_await runner->run();
-    (void)signal;
+    (void)claim;
 }
 
 Error no_job() { return make_error("no_job", "no job is running"); }
@@ -35,7 +35,8 @@ SortingService::SortingService(boost::asio::any_io_executor executor, device::De
       model_(std::move(model)),
       sensor_(std::move(sensor)),
       config_(std::move(config)),
-      config_file_(std::move(config_file)) {}
+      config_file_(std::move(config_file)),
+      motion_(executor_, device, model_) {}
 
 SortingService::~SortingService() {
     if (job_) job_->abort(make_error("interrupted", "the service shut down"));
@@ -52,20 +53,22 @@ Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
     if (busy()) return make_error("job_running", "a job is running: stop or abort it first");
     if (auto valid = validate(params); !valid) return valid.error();
     if (auto fault = device_fault(device_.state())) return *fault;
+    auto claim = motion_.claim_for_job();
+    if (!claim) return claim.error();
     auto job = store_.create_job(to_int(params.mode), to_json(params), store::timestamp_now());
     if (!job) return job.error();
     JobSnapshot snapshot;
     snapshot.id = job->id;
     snapshot.params = params;
     snapshot.started_at = job->started_at;
-    auto signal = std::make_shared<JobSignal>(executor_);
     JobEvents events{[this](const JobSnapshot& s) { on_transition(s); },
-                     [this](const store::SortedObject& o) { object_observers_.publish(o); }};
-    job_ = std::make_shared<JobRunner>(SortContext{device_, *signal, model_, sensor_, config_}, store_, snapshot,
-                                       std::move(events));
+                     [this](const store::SortedObject& o) { object_observers_.publish(o); },
+                     [this](const CarriedObjectEvent& c) { carried_observers_.publish(c); }};
+    job_ = std::make_shared<JobRunner>(SortContext{device_, motion_, **claim, model_, sensor_, config_}, store_,
+                                       snapshot, std::move(events));
     log::info("sorting.job_start", {{"job", snapshot.id}, {"mode", to_int(params.mode)}});
     job_observers_.publish(job_->snapshot());
-    boost::asio::co_spawn(executor_, run_job(job_, signal), boost::asio::detached);
+    boost::asio::co_spawn(executor_, run_job(job_, std::move(*claim)), boost::asio::detached);
     return job_->snapshot();
 }
 
@@ -102,7 +105,7 @@ Result<JobSnapshot> SortingService::stop() {
 
 awaitable<std::optional<JobSnapshot>> SortingService::wait_until_idle() {
     if (!job_) co_return std::nullopt;
-    JobSignal idle(executor_);
+    CancelToken idle(executor_);
     std::optional<JobSnapshot> ended;
     auto subscription = idle_observers_.subscribe([&](const std::optional<JobSnapshot>& s) {
         ended = s;
@@ -127,6 +130,7 @@ awaitable<Result<std::optional<JobSnapshot>>> SortingService::emergency_stop() {
     // and the job ends aborted, not in error.
     const bool had_job = static_cast<bool>(job_);
     if (had_job) job_->abort(make_error("emergency_stop", "emergency stop"));
+    motion_.cancel(make_error("stopped", "emergency stop"));
     auto stopped = co_await device_.emergency_stop();
     std::optional<JobSnapshot> ended;
     if (had_job) {
@@ -143,6 +147,10 @@ Subscription SortingService::subscribe_jobs(std::function<void(const JobSnapshot
 
 Subscription SortingService::subscribe_objects(std::function<void(const store::SortedObject&)> observer) {
     return object_observers_.subscribe(std::move(observer));
+}
+
+Subscription SortingService::subscribe_carried(std::function<void(const CarriedObjectEvent&)> observer) {
+    return carried_observers_.subscribe(std::move(observer));
 }
 
 Result<TaughtPose> SortingService::teach_pose(std::string_view name) {
@@ -172,9 +180,10 @@ Result<TaughtPose> SortingService::teach_pose(std::string_view name) {
 
 awaitable<Result<double>> SortingService::calibrate_baseline() {
     if (busy()) co_return make_error("job_running", "the baseline cannot be calibrated while a job runs");
+    auto claim = motion_.claim_for_job();
+    if (!claim) co_return claim.error();
     calibrating_ = true;
-    JobSignal signal(executor_);
-    auto baseline = co_await measure_baseline(SortContext{device_, signal, model_, sensor_, config_});
+    auto baseline = co_await measure_baseline(SortContext{device_, motion_, **claim, model_, sensor_, config_});
     calibrating_ = false;
     if (!baseline) co_return baseline.error();
     SortingConfig updated = config_;

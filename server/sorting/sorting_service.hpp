@@ -1,6 +1,6 @@
 #pragma once
 // What the server calls: jobs (one at a time), their controls, teaching poses, calibrating the
-// baseline, and the events of both. Everything runs on the server's io_context thread; the job
+// baseline, the events of these, and the motion executor every move of the arm goes through. Everything runs on the server's io_context thread; the job
 // itself is a coroutine spawned there. Destroy the service only when no job runs (abort() and
 // wait_until_idle() first): a job's coroutine uses the service's device, store and config.
 #include <boost/asio/any_io_executor.hpp>
@@ -16,14 +16,13 @@
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/job.hpp"
-#include "sorting/job_signal.hpp"
+#include "sorting/job_runner.hpp"
+#include "sorting/motion_executor.hpp"
 #include "sorting/observers.hpp"
 #include "sorting/sorting_config.hpp"
 #include "store/store.hpp"
 
 namespace armd::sorting {
-
-class JobRunner;
 
 class SortingService {
 public:
@@ -36,7 +35,7 @@ public:
     SortingService& operator=(const SortingService&) = delete;
 
     // Creates the job in the store and starts it. Error codes: "job_running" (a job or the
-    // calibration runs: 409), "invalid_parameters", "link_down", "stopped" (the board is in
+    // calibration runs: 409), "motion_running" (an operator's move or jog: 409), "invalid_parameters", "link_down", "stopped" (the board is in
     // Estop or Alarm: 422), and the store's.
     Result<JobSnapshot> start_job(const JobParams& params);
     // Error codes: "no_job" (none runs: 409), "invalid_transition" (409).
@@ -45,7 +44,8 @@ public:
     Result<JobSnapshot> stop();
     // Holds the arm now and ends the job as aborted. Error code "no_job".
     boost::asio::awaitable<Result<JobSnapshot>> abort();
-    // The board's emergency stop, whether or not a job runs; a running job ends as aborted.
+    // The board's emergency stop, whether or not a job runs; a running job ends as aborted, an
+    // operator's move is cancelled.
     // The snapshot is the aborted job's, if there was one.
     boost::asio::awaitable<Result<std::optional<JobSnapshot>>> emergency_stop();
 
@@ -57,6 +57,8 @@ public:
 
     Subscription subscribe_jobs(std::function<void(const JobSnapshot&)> observer);
     Subscription subscribe_objects(std::function<void(const store::SortedObject&)> observer);
+    // An object found in the jaws at a job's start, before the job deals with it.
+    Subscription subscribe_carried(std::function<void(const CarriedObjectEvent&)> observer);
 
     // Sets the named pose (kPoseNames) from the arm's current joints and gripper, and saves the
     // config. Error codes: "unknown_pose" (404), "job_running", "position_unknown" (a limp or
@@ -66,6 +68,7 @@ public:
     boost::asio::awaitable<Result<double>> calibrate_baseline();
 
     const SortingConfig& config() const { return config_; }
+    MotionExecutor& motion() { return motion_; }
     // For GET /api/poses: every pose in joints (deg) and its grip point (mm), the slot grids,
     // and the thresholds.
     nlohmann::ordered_json poses_json() const;
@@ -80,11 +83,13 @@ private:
     sensor::SensorModel sensor_;
     SortingConfig config_;
     std::filesystem::path config_file_;
+    MotionExecutor motion_;
     std::shared_ptr<JobRunner> job_;
     std::optional<JobSnapshot> last_;
     bool calibrating_ = false;
     Observers<JobSnapshot> job_observers_;
     Observers<store::SortedObject> object_observers_;
+    Observers<CarriedObjectEvent> carried_observers_;
     Observers<std::optional<JobSnapshot>> idle_observers_;
 };
 

@@ -8,7 +8,8 @@ add_executable(armd_app_tests
     routes_test.cpp
     auth_test.cpp
     motion_test.cpp
-    job_test.cpp)
+    job_test.cpp
+    reconnect_test.cpp)
 target_link_libraries(armd_app_tests PRIVATE GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(armd_app_tests PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>"

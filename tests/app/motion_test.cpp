@@ -52,6 +52,9 @@ TEST_F(Motion, ContinuousJogStopsOnceKeepalivesStop) {
     const double to_wire_ms = start.json()["serial_write_ms"].get<double>();
     EXPECT_GE(to_wire_ms, 0.0);
     EXPECT_LT(to_wire_ms, 5000.0);
+    // One motion at a time: no job starts under a running jog.
+    ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
+    EXPECT_EQ(post("/api/jobs", {{"mode", 1}, {"count", 1}}).code(), "motion_running");
     // Keepalives over both paths keep it going while the base turns.
     EXPECT_TRUE(eventually([&] {
         ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});

@@ -1,5 +1,6 @@
 add_executable(armd_device_tests
     codec_test.cpp
+    move_command_test.cpp
     publisher_test.cpp
     link_test.cpp)
 target_link_libraries(armd_device_tests PRIVATE armd_device armd_sim GTest::gtest_main)

@@ -151,12 +151,12 @@ struct LinkRig {
 };
 
 // Pulses (by channel) for a grip pose pointing down, through the arm's IK and calibration.
-inline std::vector<ServoTarget> pose_group(const arm::ArmConfig& arm, const arm::Pose& pose) {
+inline std::vector<arm::ServoTarget> pose_group(const arm::ArmConfig& arm, const arm::Pose& pose) {
     arm::JointVector start = arm::JointVector::Zero();
     start[1] = M_PI / 2;
     start[2] = -M_PI / 2;
     const auto q = arm::solve_ik(arm, pose, start).value();
-    std::vector<ServoTarget> group;
+    std::vector<arm::ServoTarget> group;
     for (int i = 0; i < arm::kJointCount; ++i) {
         const auto& joint = arm.joints[static_cast<std::size_t>(i)];
         group.push_back({joint.channel, static_cast<int>(std::lround(arm::pulse_for_angle(joint.calibration, q[i]).value())), {}});
@@ -167,9 +167,9 @@ inline std::vector<ServoTarget> pose_group(const arm::ArmConfig& arm, const arm:
 // A move group from channel, pulse pairs. (Built outside the co_await expression: GCC 12 cannot
 // hold an initializer list's array in a coroutine frame.)
 template <typename... Ints>
-std::vector<ServoTarget> group(Ints... channel_pulse_pairs) {
+std::vector<arm::ServoTarget> group(Ints... channel_pulse_pairs) {
     const std::array<int, sizeof...(Ints)> flat{channel_pulse_pairs...};
-    std::vector<ServoTarget> targets;
+    std::vector<arm::ServoTarget> targets;
     for (std::size_t i = 0; i + 1 < flat.size(); i += 2) targets.push_back({flat[i], flat[i + 1], {}});
     return targets;
 }

@@ -1,30 +1,30 @@
-// Steps rendered in the firmware's SSC-32 grammar (docs/protocol.md).
+// Group moves rendered in the firmware's SSC-32 grammar (docs/protocol.md), as Device::move sends them.
 #include <gtest/gtest.h>
 
-#include "motion/wire_command.hpp"
+#include <vector>
 
-namespace armd::motion {
+#include "device/move_command.hpp"
+
+namespace armd::device {
 namespace {
 
-TEST(WireCommand, GivesEachChannelItsSpeedCap) {
-    MotionStep step;
-    step.targets = {{1, 1700, 500}, {2, 1420, 600}};
-    EXPECT_EQ(wire_command(step), "#1P1700S500#2P1420S600");
+using std::chrono::milliseconds;
+
+TEST(MoveCommand, GivesEachChannelItsSpeedCap) {
+    const std::vector<arm::ServoTarget> group{{1, 1700, 500}, {2, 1420, 600}};
+    EXPECT_EQ(move_command(group, milliseconds(0)), "#1P1700S500#2P1420S600");
 }
 
-TEST(WireCommand, EndsASynchronisedGroupWithItsDuration) {
-    MotionStep step;
-    step.targets = {{1, 1700, 0}, {2, 1420, 0}, {3, 905, 0}};
-    step.duration_ms = 340;
-    EXPECT_EQ(wire_command(step), "#1P1700#2P1420#3P905T340");
+TEST(MoveCommand, EndsASynchronisedGroupWithItsDuration) {
+    const std::vector<arm::ServoTarget> group{{1, 1700, 0}, {2, 1420, 0}, {3, 905, 0}};
+    EXPECT_EQ(move_command(group, milliseconds(340)), "#1P1700#2P1420#3P905T340");
 }
 
-TEST(WireCommand, FitsFiveTimedChannelsIntoOneLineWithRoomForSequenceAndChecksum) {
-    MotionStep step;
-    for (int ch : {0, 1, 2, 3, 5}) step.targets.push_back({ch, 2400, 0});
-    step.duration_ms = 65535;
-    EXPECT_LE(wire_command(step).size(), kMaxCommandBytes);
+TEST(MoveCommand, FitsFiveTimedChannelsIntoOneLineWithRoomForSequenceAndChecksum) {
+    std::vector<arm::ServoTarget> group;
+    for (int ch : {0, 1, 2, 3, 5}) group.push_back({ch, 2400, 0});
+    EXPECT_LE(move_command(group, milliseconds(65535)).size(), kMaxCommandBytes);
 }
 
 }  // namespace
-}  // namespace armd::motion
+}  // namespace armd::device

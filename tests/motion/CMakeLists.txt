@@ -3,9 +3,8 @@ add_executable(armd_motion_tests
     motion_support.cpp
     pick_place_test.cpp
     power_schedule_test.cpp
-    timing_test.cpp
-    wire_command_test.cpp)
-target_link_libraries(armd_motion_tests PRIVATE armd_motion GTest::gtest_main)
+    timing_test.cpp)
+target_link_libraries(armd_motion_tests PRIVATE armd_motion armd_device_codec GTest::gtest_main)
 target_compile_definitions(armd_motion_tests PRIVATE
     ARMD_CONFIG_FILE="${PROJECT_SOURCE_DIR}/config/al5d.json")
 armd_warnings(armd_motion_tests)

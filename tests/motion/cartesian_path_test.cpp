@@ -9,7 +9,7 @@
 #include "arm/inverse_kinematics.hpp"
 #include "arm/kinematics.hpp"
 #include "motion/cartesian_path.hpp"
-#include "motion/wire_command.hpp"
+#include "device/move_command.hpp"
 #include "motion_support.hpp"
 
 namespace armd::motion {
@@ -38,7 +38,7 @@ Eigen::Vector3d grip_point(const ChannelPulses& pulses) {
 std::vector<ChannelPulses> pulses_after_each_step(const MotionPlan& plan, ChannelPulses now) {
     std::vector<ChannelPulses> out;
     for (const MotionStep& s : plan.steps) {
-        for (const ChannelTarget& t : s.targets) now[static_cast<std::size_t>(t.channel)] = t.pulse_us;
+        for (const arm::ServoTarget& t : s.targets) now[static_cast<std::size_t>(t.channel)] = t.pulse_us;
         out.push_back(now);
     }
     return out;
@@ -82,7 +82,7 @@ TEST(VerticalLine, MakesEachWaypointOneSynchronisedGroupWithinEveryServosSpeed) 
         const MotionStep& step = plan->steps[i];
         ASSERT_GT(step.duration_ms, 0);
         int draw = 0;
-        for (const ChannelTarget& t : step.targets) {
+        for (const arm::ServoTarget& t : step.targets) {
             const auto ch = static_cast<std::size_t>(t.channel);
             EXPECT_EQ(t.speed_us_per_s, 0);   // one T for the group: they start and end together
             const double speed = std::abs(afters[i][ch] - before[ch]) * 1000.0 / step.duration_ms;
@@ -90,7 +90,7 @@ TEST(VerticalLine, MakesEachWaypointOneSynchronisedGroupWithinEveryServosSpeed) 
             draw += model.channels[ch].current_ma;
         }
         EXPECT_LE(draw, model.budget_ma);
-        EXPECT_LE(wire_command(step).size(), kMaxCommandBytes);
+        EXPECT_LE(wire_line(step).size(), device::kMaxCommandBytes);
         if (i > 0) {
             EXPECT_EQ(step.after, plan->steps[i - 1].channels());
         }

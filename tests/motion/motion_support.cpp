@@ -5,9 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <numbers>
 
 #include "arm/config_loader.hpp"
+#include "common/units.hpp"
+#include "device/move_command.hpp"
 
 namespace armd::motion::testing {
 
@@ -32,7 +33,11 @@ MotionModel shipped_model(const MotionSettings& settings) {
     return model.value();
 }
 
-double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double deg(double degrees) { return degrees * kDeg; }
+
+std::string wire_line(const MotionStep& step) {
+    return device::move_command(step.targets, std::chrono::milliseconds(step.duration_ms));
+}
 
 ArmState neutral_state() {
     ArmState s;
@@ -46,7 +51,7 @@ namespace {
 // The firmware's arithmetic, written out again here rather than borrowed from the library.
 double group_seconds(const MotionStep& step, const ChannelPulses& now) {
     double ms = step.duration_ms;
-    for (const ChannelTarget& t : step.targets) {
+    for (const arm::ServoTarget& t : step.targets) {
         if (t.speed_us_per_s == 0) continue;
         const double distance = std::abs(t.pulse_us - now[static_cast<std::size_t>(t.channel)]);
         ms = std::max(ms, std::ceil(distance * 1000.0 / t.speed_us_per_s));
@@ -78,7 +83,7 @@ Execution execute(const MotionModel& model, const MotionPlan& plan, const Channe
             const bool named = step.channels().test(i);
             if (named && moving) run.replaced_a_ramp = true;
             if (named) {
-                for (const ChannelTarget& t : step.targets) {
+                for (const arm::ServoTarget& t : step.targets) {
                     if (t.channel != ch || t.pulse_us == run.end_pulses[i]) continue;
                     run.end_pulses[i] = t.pulse_us;
                     stops_at[i] = issued_s + duration_s;

@@ -3,6 +3,7 @@
 // runs a plan the way docs/motion.md tells an executor to, against the firmware's rules.
 #include <functional>
 #include <random>
+#include <string>
 
 #include "arm/arm_config.hpp"
 #include "motion/arm_state.hpp"
@@ -19,6 +20,8 @@ MotionModel shipped_model(const MotionSettings& settings = {});
 ArmState neutral_state();
 
 double deg(double degrees);
+// The step as the device sends it.
+std::string wire_line(const MotionStep& step);
 
 struct Execution {
     int peak_ma = 0;               // the most the moving channels drew when a step was issued

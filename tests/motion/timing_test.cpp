@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "motion/joint_move.hpp"
-#include "motion/wire_command.hpp"
 #include "motion_support.hpp"
 
 namespace armd::motion {
@@ -48,7 +47,7 @@ TEST(JointMove, LastsTheServosRampInWholeFrames) {
     const auto plan = plan_joint_move(model, neutral_state(), to);
     ASSERT_TRUE(plan.ok()) << plan.error().message;
     ASSERT_EQ(plan->steps.size(), 1u);
-    EXPECT_EQ(wire_command(plan->steps[0]), "#0P1800S2666");
+    EXPECT_EQ(wire_line(plan->steps[0]), "#0P1800S2666");
     EXPECT_DOUBLE_EQ(plan->steps[0].start_s, 0.0);
     EXPECT_DOUBLE_EQ(plan->steps[0].finish_s, 0.120);
 }
@@ -60,7 +59,7 @@ TEST(JointMove, TimesTheGripperFromItsWidthThroughItsCalibration) {
     const auto plan = plan_joint_move(model, neutral_state(), to);
     ASSERT_TRUE(plan.ok()) << plan.error().message;
     ASSERT_EQ(plan->steps.size(), 1u);
-    EXPECT_EQ(wire_command(plan->steps[0]), "#4P1700S3000");
+    EXPECT_EQ(wire_line(plan->steps[0]), "#4P1700S3000");
     EXPECT_DOUBLE_EQ(plan->duration_s(), 0.180);   // 500 us at 3000 us/s: 167 ms, nine frames
 }
 

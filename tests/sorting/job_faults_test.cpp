@@ -1,7 +1,8 @@
 // Faults under a running job, through the simulator's fault injection: the link pulled out in
-// every phase of the sort cycle (100 times), the board reset mid-job, and byte noise on the line
-// for a whole job. Each time: the job ends interrupted or cleanly, nothing moves until someone
-// acts, and the database holds exactly the objects the simulator's truth has in the bins.
+// every phase of the sort cycle (100 times), the board reset mid-job, an object left in the jaws
+// for the next job, and byte noise on the line for a whole job. Each time: the job ends
+// interrupted or cleanly, nothing moves until someone acts, and the database holds exactly the
+// objects the simulator's truth has in the bins.
 #include <algorithm>
 #include <array>
 #include <boost/asio/steady_timer.hpp>
@@ -189,6 +190,39 @@ TEST(JobFaults, ABoardResetMidJobInterruptsItAndTheLinkResyncs) {
             EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(stack.truth()));
         },
         std::chrono::seconds(90));
+}
+
+// The cable out while an object is carried: the next job finds it in the jaws, says so once, and
+// places it.
+TEST(JobFaults, AJobThatFindsAnObjectInTheJawsPublishesIt) {
+    Stack stack("fault-rounds.json");
+    stack.run(
+        [&]() -> boost::asio::awaitable<void> {
+            co_await stack.connect();
+            auto first = stack.service().start_job(kSortForever);
+            CO_ASSERT(first.ok());
+            co_await stack.until_job([](const JobSnapshot& s) { return s.phase == JobPhase::placing; });
+            set_unplugged(stack, true);
+            CO_ASSERT((co_await stack.service().wait_until_idle()).has_value());
+            set_unplugged(stack, false);
+            CO_ASSERT((co_await stack.device().wait_ready(5000ms)).ok());
+            std::vector<CarriedObjectEvent> seen;
+            auto subscription = stack.service().subscribe_carried([&](const CarriedObjectEvent& c) { seen.push_back(c); });
+            auto second = stack.service().start_job({SortMode::by_bucket, 1, std::nullopt});
+            CO_ASSERT(second.ok());
+            const auto ended = co_await stack.service().wait_until_idle();
+            CO_ASSERT(ended.has_value());
+            EXPECT_EQ(ended->state, JobState::completed) << ended->message;
+            CO_ASSERT(seen.size() == 1u);
+            EXPECT_EQ(seen[0].job_id, second->id);
+            EXPECT_EQ(seen[0].from_job_id, first->id);
+            EXPECT_EQ(seen[0].phase, store::CarryPhase::carrying);
+            EXPECT_EQ(seen[0].fate, CarriedFate::place);
+            EXPECT_FALSE(seen[0].object_id.has_value());
+            EXPECT_GT(seen[0].height_m, 0.01);
+            EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(stack.truth()));
+        },
+        std::chrono::seconds(120));
 }
 
 TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {

@@ -116,7 +116,7 @@ boost::asio::awaitable<JobSnapshot> Stack::run_job(JobParams params) {
 }
 
 boost::asio::awaitable<JobSnapshot> Stack::until_job(std::function<bool(const JobSnapshot&)> accept) {
-    JobSignal seen(io_.get_executor());
+    CancelToken seen(io_.get_executor());
     std::optional<JobSnapshot> match;
     auto subscription = service_->subscribe_jobs([&](const JobSnapshot& s) {
         if (!match && accept(s)) {
