@@ -80,7 +80,7 @@ void check_route(std::uint8_t selector, const std::string& body) {
 
     std::vector<const Route*> with_body;
     for (const auto& route : state->router.routes())
-        if (!route.meta.request_schema.is_null()) with_body.push_back(&route);
+        if (route.meta.body) with_body.push_back(&route);
     if (with_body.empty()) return;
     const Route& route = *with_body[(selector & 0x7F) % with_body.size()];
 

@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(armd_api STATIC
     api_token.cpp
     auth_throttle.cpp
+    body_spec.cpp
     builtin_routes.cpp
     control_lease.cpp
     http_session.cpp
@@ -20,6 +21,7 @@ add_library(armd_api STATIC
     request_pipeline.cpp
     response.cpp
     router.cpp
+    schema.cpp
     server.cpp
     static_files.cpp
     websocket_session.cpp

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/openapi.hpp"
+#include "api/schema.hpp"
 #include "api/server_state.hpp"
 
 namespace armd::api {
@@ -11,44 +12,43 @@ namespace {
 using nlohmann::json;
 using Clock = ControlLease::Clock;
 
-const json kLeaseState = {
-    {"type", "object"},
-    {"properties",
-     {{"held", {{"type", "boolean"}}},
-      {"holder", {{"type", "string"}}},
-      {"expires_in_ms", {{"type", "integer"}}},
-      {"timeout_ms", {{"type", "integer"}}}}}};
+const BodySpec kTakeLease{
+    .fields = {{.name = "holder", .type = FieldType::string, .description = "a name others see"},
+               {.name = "ws_session", .type = FieldType::integer, .minimum = 0,
+                .description = "bind to this WebSocket: its messages renew, its close releases"}},
+    .optional = true};
 
-const json kTakeLeaseRequest = {
-    {"type", "object"},
-    {"properties",
-     {{"holder", {{"type", "string"}, {"description", "a name others see"}}},
-      {"ws_session",
-       {{"type", "integer"},
-        {"description", "bind to this WebSocket: its messages renew, its close releases"}}}}}};
-
-const json kTakeLeaseResponse = {
-    {"type", "object"},
-    {"properties", {{"lease_id", {{"type", "string"}}}, {"state", kLeaseState}}}};
+// The server's own shapes: the lease, and the WebSocket protocol's messages (docs/api.md).
+void add_builtin_schemas(Router& router) {
+    using namespace schema;
+    router.add_schema("LeaseState", object({{"held", boolean()},
+                                            {"timeout_ms", integer("ms")},
+                                            optional("holder", string()),
+                                            optional("expires_in_ms", integer("ms"))}));
+    router.add_schema("ws.lease", topic_message("lease", ref("LeaseState")));
+    router.add_schema("ws.client.auth", typed_message("auth", {optional("token", string())}));
+    const json topics = array(string());
+    router.add_schema("ws.client.subscribe",
+                      typed_message("subscribe", {{"topics", topics}, optional("max_rate_hz", number("Hz"))}));
+    router.add_schema("ws.client.unsubscribe", typed_message("unsubscribe", {{"topics", topics}}));
+    router.add_schema("ws.reply.auth_ok",
+                      typed_message("auth_ok", {{"session", integer()}, {"access", text({"token", "read"})}}));
+    router.add_schema("ws.reply.subscribed", typed_message("subscribed", {{"topics", topics}, {"unknown", topics}}));
+    router.add_schema("ws.reply.unsubscribed", typed_message("unsubscribed", {{"topics", topics}}));
+    router.add_schema("ws.reply.error", typed_message("error", {{"code", string()}, {"message", string()}}));
+}
 
 // The body is optional: an empty one takes the lease with the client address as the label.
 Response take_lease(ServerState& state, RequestContext& ctx) {
+    const Body& body = ctx.body_fields();
     std::string label = ctx.client_address();
+    if (const auto holder = body.optional_string("holder")) label = *holder + " (" + ctx.client_address() + ")";
     std::optional<std::uint64_t> ws_session;
-    if (!ctx.body().empty()) {
-        auto body = ctx.json();
-        if (!body) return error_response(body.error());
-        const json& request = *body.value();
-        if (request.contains("holder") && request["holder"].is_string()) {
-            label = request["holder"].get<std::string>() + " (" + ctx.client_address() + ")";
-        }
-        if (request.contains("ws_session")) {
-            if (!request["ws_session"].is_number_unsigned() ||
-                !state.ws_authenticated.contains(request["ws_session"].get<std::uint64_t>())) {
-                return error_response(422, "unprocessable",
-                                      "ws_session is not an authenticated WebSocket session");
-            }
-            ws_session = request["ws_session"].get<std::uint64_t>();
+    if (const auto session = body.optional_integer("ws_session")) {
+        ws_session = static_cast<std::uint64_t>(*session);
+        if (!state.ws_authenticated.contains(*ws_session)) {
+            return error_response(422, make_field_error("unprocessable", "ws_session",
+                                                        "ws_session is not an authenticated WebSocket session"));
         }
     }
     auto taken = state.lease.take(label, ws_session, ctx.header("x-lease-id"), Clock::now());
@@ -76,29 +76,34 @@ Response metrics_text(ServerState& state) {
 }  // namespace
 
 void add_builtin_routes(ServerState& state) {
+    using namespace schema;
     Router& router = state.router;
+    add_builtin_schemas(router);
     router.add("GET", "/api/lease",
                {.summary = "Who holds the control lease", .access = Access::public_read,
-                .response_schema = kLeaseState},
+                .response_schema = ref("LeaseState")},
                SyncHandler([&state](RequestContext&) { return json_response(state.lease_json()); }));
     router.add("POST", "/api/lease",
                {.summary = "Take (or renew, with X-Lease-Id) the control lease",
-                .access = Access::token, .request_schema = kTakeLeaseRequest, .body_optional = true,
-                .response_schema = kTakeLeaseResponse},
+                .access = Access::token, .body = kTakeLease,
+                .response_schema = object({{"lease_id", string()}, {"state", ref("LeaseState")}}),
+                .errors = {{409, {"lease_held"}}, {422, {"unprocessable"}}}},
                SyncHandler([&state](RequestContext& ctx) { return take_lease(state, ctx); }));
     router.add("DELETE", "/api/lease",
                {.summary = "Release the control lease (X-Lease-Id)", .access = Access::token,
-                .success_status = 204},
+                .success_status = 204, .errors = {{409, {"conflict"}}}},
                SyncHandler([&state](RequestContext& ctx) { return release_lease(state, ctx); }));
     router.add("GET", "/api/openapi.json",
                {.summary = "This document", .access = Access::open,
-                .response_schema = {{"type", "object"}}},
+                .response_schema = object({{"openapi", constant("3.1.0")}, {"info", map_of(json::object())},
+                                           {"paths", map_of(json::object())}, {"components", map_of(json::object())}})},
                SyncHandler([&state](RequestContext&) {
                    return json_response(openapi_document(
                        state.router, {.public_reads = state.config.public_reads}));
                }));
     router.add("GET", "/metrics",
-               {.summary = "Prometheus text exposition", .access = Access::public_read},
+               {.summary = "Prometheus text exposition", .access = Access::public_read,
+                .response_schema = string(), .content_type = "text/plain"},
                SyncHandler([&state](RequestContext&) { return metrics_text(state); }));
 }
 

@@ -2,23 +2,50 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <set>
 
 #include "api/origin_policy.hpp"
+#include "api/schema.hpp"
 
 namespace armd::api {
 namespace {
 
 using nlohmann::json;
 
-json error_ref(std::string_view description) {
-    return {{"description", description},
-            {"content",
-             {{"application/json", {{"schema", {{"$ref", "#/components/schemas/Error"}}}}}}}};
-}
-
 bool needs_token(Access access, bool public_reads) {
     return access == Access::token || access == Access::control || access == Access::emergency ||
            (access == Access::public_read && !public_reads);
+}
+
+// The errors the pipeline itself answers with, before or instead of the handler.
+std::map<unsigned, std::set<std::string>> pipeline_errors(const Route& route) {
+    std::map<unsigned, std::set<std::string>> out;
+    if (route.meta.body) {
+        out[400].insert({"invalid_json", "invalid_request"});
+        out[413].insert("payload_too_large");
+    }
+    // A token is checked whenever one is presented, so a wrong one is refused on every route.
+    out[401].insert("unauthorized");
+    out[429].insert("too_many_requests");
+    if (is_state_changing(route.method)) out[403].insert("forbidden_origin");
+    if (route.meta.access == Access::control) {
+        out[403].insert("lease_required");
+        out[409].insert("lease_held");
+    }
+    return out;
+}
+
+std::string joined(const std::set<std::string>& codes) {
+    std::string out;
+    for (const auto& code : codes) out += (out.empty() ? "" : ", ") + code;
+    return out;
+}
+
+json error_answer(const std::set<std::string>& codes) {
+    return {{"description", "error codes: " + joined(codes)},
+            {"x-armd-codes", codes},
+            {"content", {{"application/json", {{"schema", {{"$ref", "#/components/schemas/Error"}}}}}}}};
 }
 
 json parameters(const Route& route) {
@@ -27,9 +54,9 @@ json parameters(const Route& route) {
         list.push_back({{"name", name}, {"in", "path"}, {"required", true},
                         {"schema", {{"type", "string"}}}});
     }
-    for (const auto& name : route.meta.query_params) {
-        list.push_back({{"name", name}, {"in", "query"}, {"required", false},
-                        {"schema", {{"type", "string"}}}});
+    for (const auto& field : route.meta.query) {
+        list.push_back({{"name", field.name}, {"in", "query"}, {"required", field.required},
+                        {"schema", field_schema(field)}});
     }
     if (route.meta.access == Access::control) {
         list.push_back({{"name", "X-Lease-Id"}, {"in", "header"}, {"required", true},
@@ -39,34 +66,26 @@ json parameters(const Route& route) {
     return list;
 }
 
-json responses(const Route& route, bool public_reads) {
+json responses(const Route& route) {
     json success = {{"description", "success"}};
     if (!route.meta.response_schema.is_null()) {
-        success["content"] = {{"application/json", {{"schema", route.meta.response_schema}}}};
+        success["content"] = {{route.meta.content_type, {{"schema", route.meta.response_schema}}}};
     }
     json out = {{std::to_string(route.meta.success_status), success}};
-    if (!route.meta.request_schema.is_null()) out["400"] = error_ref("bad request or invalid JSON");
-    if (needs_token(route.meta.access, public_reads)) {
-        out["401"] = error_ref("missing or wrong token");
-        out["429"] = error_ref("too many bad tokens from this address");
-    }
-    if (is_state_changing(route.method)) out["403"] = error_ref("foreign Origin");
-    if (route.meta.access == Access::control) {
-        out["403"] = error_ref("foreign Origin, or the control lease is needed");
-        out["409"] = error_ref("another client holds the control lease");
-    }
+    auto errors = pipeline_errors(route);
+    for (const auto& declared : route.meta.errors) errors[declared.status].insert(declared.codes.begin(), declared.codes.end());
+    for (const auto& [status, codes] : errors) out[std::to_string(status)] = error_answer(codes);
     return out;
 }
 
 json operation(const Route& route, bool public_reads) {
     json op = {{"summary", route.meta.summary},
                {"x-armd-access", access_name(route.meta.access)},
-               {"responses", responses(route, public_reads)}};
+               {"responses", responses(route)}};
     if (auto params = parameters(route); !params.empty()) op["parameters"] = std::move(params);
-    if (!route.meta.request_schema.is_null()) {
-        op["requestBody"] = {{"required", !route.meta.body_optional},
-                             {"content",
-                              {{"application/json", {{"schema", route.meta.request_schema}}}}}};
+    if (route.meta.body) {
+        op["requestBody"] = {{"required", !route.meta.body->optional},
+                             {"content", {{"application/json", {{"schema", route.meta.body->schema()}}}}}};
     }
     op["security"] = needs_token(route.meta.access, public_reads)
                          ? json::array({{{"apiKey", json::array()}}, {{"bearer", json::array()}}})
@@ -79,20 +98,23 @@ std::string lower(std::string text) {
     return text;
 }
 
-json components() {
+json error_schema() {
+    using namespace schema;
+    json error = object({{"code", with_description(string(), "stable, snake_case")},
+                         {"message", with_description(string(), "for people")},
+                         optional("field", with_description(string(), "the body member or query parameter at fault"))});
+    error["description"] = "a refused lease adds the lease's state (held, holder, expires_in_ms, timeout_ms)";
+    return object({{"error", std::move(error)}});
+}
+
+json components(const Router& router) {
+    json schemas = json::object();
+    for (const auto& [name, schema] : router.schemas()) schemas[name] = schema;
+    schemas["Error"] = error_schema();
     return {{"securitySchemes",
              {{"apiKey", {{"type", "apiKey"}, {"in", "header"}, {"name", "X-Api-Key"}}},
               {"bearer", {{"type", "http"}, {"scheme", "bearer"}}}}},
-            {"schemas",
-             {{"Error",
-               {{"type", "object"},
-                {"required", {"error"}},
-                {"properties",
-                 {{"error",
-                   {{"type", "object"},
-                    {"required", {"code", "message"}},
-                    {"properties",
-                     {{"code", {{"type", "string"}}}, {"message", {{"type", "string"}}}}}}}}}}}}}};
+            {"schemas", std::move(schemas)}};
 }
 
 }  // namespace
@@ -113,10 +135,11 @@ json openapi_document(const Router& router, const OpenApiInfo& info) {
     for (const Route& route : router.routes()) {
         paths[route.pattern][lower(route.method)] = operation(route, info.public_reads);
     }
-    return {{"openapi", "3.0.3"},
+    return {{"openapi", "3.1.0"},
             {"info", {{"title", info.title}, {"version", info.version}}},
+            {"jsonSchemaDialect", "https://json-schema.org/draft/2020-12/schema"},
             {"paths", std::move(paths)},
-            {"components", components()}};
+            {"components", components(router)}};
 }
 
 }  // namespace armd::api

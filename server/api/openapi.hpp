@@ -1,5 +1,6 @@
 #pragma once
-// The OpenAPI 3.0 document, generated from the route table so it cannot drift from the server.
+// The OpenAPI 3.1 document (schemas in JSON Schema 2020-12), generated from the route table and
+// the schemas registered with it, so it cannot drift from the server.
 #include <nlohmann/json.hpp>
 
 #include <string_view>

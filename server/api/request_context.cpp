@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <stdexcept>
 
 #include "api/path_resolver.hpp"
 
@@ -63,6 +64,11 @@ std::optional<std::string_view> RequestContext::header(std::string_view name) co
         if (iequals(key, name)) return std::string_view{value};
     }
     return std::nullopt;
+}
+
+const Body& RequestContext::body_fields() const {
+    if (!body_fields_) throw std::logic_error("this route declares no body");
+    return *body_fields_;
 }
 
 Result<const nlohmann::json*> RequestContext::json() {

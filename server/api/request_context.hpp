@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "api/body_spec.hpp"
 #include "common/result.hpp"
 
 namespace armd::api {
@@ -42,6 +43,10 @@ public:
     // The body as JSON, parsed once; an empty body is an error too (invalid_json, 400).
     Result<const nlohmann::json*> json();
 
+    // The body as the route declared it, parsed and checked by the pipeline before the handler
+    // runs. Calling it on a route that declares no body is a programming error (std::logic_error).
+    const Body& body_fields() const;
+
     bool authenticated() const { return authenticated_; }
     // The control lease this request proved it holds (X-Lease-Id), if any.
     const std::optional<std::string>& lease_id() const { return lease_id_; }
@@ -52,6 +57,7 @@ public:
     }
     void set_authenticated(bool value) { authenticated_ = value; }
     void set_lease_id(std::string id) { lease_id_ = std::move(id); }
+    void set_body_fields(Body body) { body_fields_.emplace(std::move(body)); }
 
 private:
     Request request_;
@@ -61,6 +67,7 @@ private:
     std::optional<Result<nlohmann::json>> json_;
     bool authenticated_ = false;
     std::optional<std::string> lease_id_;
+    std::optional<Body> body_fields_;
 };
 
 }  // namespace armd::api

@@ -130,6 +130,11 @@ net::awaitable<Handled> handle_request(ServerState& state, RequestContext& ctx) 
     if (auto refused = check_lease(state, ctx, route.meta.access)) {
         co_return Handled{std::move(*refused), route.pattern};
     }
+    if (route.meta.body) {
+        auto body = route.meta.body->parse(ctx.body());
+        if (!body) co_return Handled{error_response(400, body.error()), route.pattern};
+        ctx.set_body_fields(std::move(body).value());
+    }
     ctx.set_params(std::move(match.params));
     // co_await stays out of aggregate initialisers: GCC 12 mis-destroys such temporaries.
     Response response = co_await run_handler(route, ctx);

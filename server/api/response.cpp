@@ -52,7 +52,9 @@ Response error_response(unsigned status, std::string_view code, std::string_view
 }
 
 Response error_response(unsigned status, const Error& error) {
-    return error_response(status, error.code, error.message);
+    nlohmann::json details = nlohmann::json::object();
+    if (!error.field.empty()) details["field"] = error.field;
+    return error_response(status, error.code, error.message, details);
 }
 
 Response error_response(const Error& error) {

@@ -31,7 +31,8 @@ Response no_content();
 Response error_response(unsigned status, std::string_view code, std::string_view message);
 Response error_response(unsigned status, std::string_view code, std::string_view message,
                         const nlohmann::json& details);
-// A domain error with the status its route chooses (e.g. 422 for an unreachable pose).
+// A domain error with the status its route chooses (e.g. 422 for an unreachable pose); its
+// field, when set, goes out as error.field.
 Response error_response(unsigned status, const Error& error);
 // An infrastructure error whose code fixes the status (see status_for_code).
 Response error_response(const Error& error);

@@ -81,6 +81,11 @@ void Router::add(std::string method, std::string pattern, RouteMeta meta, SyncHa
                     -> boost::asio::awaitable<Response> { co_return handler(ctx); }));
 }
 
+void Router::add_schema(const std::string& name, nlohmann::json schema) {
+    const auto [it, inserted] = schemas_.try_emplace(name, schema);
+    if (!inserted && it->second != schema) throw std::invalid_argument("schema " + name + " declared twice");
+}
+
 Router::Match Router::match(std::string_view method, std::string_view path) const {
     const std::string_view wanted = method == "HEAD" ? "GET" : method;
     const auto segments = split_path(path);

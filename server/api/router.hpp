@@ -1,10 +1,13 @@
 #pragma once
-// Method + path pattern → handler, with the metadata the pipeline enforces (access) and the
-// OpenAPI document is generated from. Registering a domain route:
+// Method + path pattern → handler, with the one declaration of the route that the pipeline
+// enforces (access, body) and the OpenAPI document is generated from: its body's fields, the
+// schema of its answer, and the errors it answers with besides the pipeline's own. Registering:
 //
-//   router.add("GET", "/api/jobs/{id}",
-//              {.summary = "One job", .access = Access::public_read, .response_schema = job_schema},
-//              [&](RequestContext& ctx) { return json_response(jobs.find(ctx.param("id"))); });
+//   router.add("POST", "/api/jobs",
+//              {.summary = "Start a sort mode", .access = Access::control, .body = kStartJob,
+//               .response_schema = schema::ref("Job"), .success_status = 201,
+//               .errors = {{409, {"job_running"}}}},
+//              [&](RequestContext& ctx) { return start(ctx.body_fields()); });
 //
 // A handler that has to wait (a device reply) is a coroutine on the server's io_context:
 //
@@ -15,10 +18,12 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "api/body_spec.hpp"
 #include "api/request_context.hpp"
 #include "api/response.hpp"
 
@@ -36,14 +41,21 @@ enum class Access {
 
 std::string_view access_name(Access access);
 
+// An answer a route gives besides success, with the error codes it carries.
+struct ErrorSpec {
+    unsigned status;
+    std::vector<std::string> codes;
+};
+
 struct RouteMeta {
     std::string summary = {};
     Access access = Access::token;
-    nlohmann::json request_schema = nullptr;   // JSON Schema of the body; null: no body
-    bool body_optional = false;
-    nlohmann::json response_schema = nullptr;  // of the success body; null: none documented
+    std::optional<BodySpec> body = {};  // none: the route takes no body
+    nlohmann::json response_schema = nullptr;  // of the success body; null: no body (204)
     unsigned success_status = 200;
-    std::vector<std::string> query_params = {};  // names, for the document
+    std::string content_type = "application/json";  // of the success body
+    std::vector<Field> query = {};  // parameters, for the document; the handler reads them
+    std::vector<ErrorSpec> errors = {};  // the pipeline adds its own (400 body, 401, 403, 409 lease, 429)
 };
 
 using Handler = std::function<boost::asio::awaitable<Response>(RequestContext&)>;
@@ -75,8 +87,14 @@ public:
 
     const std::deque<Route>& routes() const { return routes_; }
 
+    // A named schema for the document's components (shared shapes, WebSocket messages). Throws
+    // std::invalid_argument on a name given twice with another schema.
+    void add_schema(const std::string& name, nlohmann::json schema);
+    const std::map<std::string, nlohmann::json, std::less<>>& schemas() const { return schemas_; }
+
 private:
     std::deque<Route> routes_;  // deque: Match keeps pointers across later additions
+    std::map<std::string, nlohmann::json, std::less<>> schemas_;
 };
 
 }  // namespace armd::api

@@ -7,10 +7,13 @@
 
 namespace armd {
 
-// A machine-readable code (stable, snake_case: "out_of_reach") and a sentence for people.
+// A machine-readable code (stable, snake_case: "out_of_reach"), a sentence for people, and the
+// request field at fault when one is (a body member or query parameter, "angles_deg"), so a
+// client can point at it without parsing the sentence.
 struct Error {
     std::string code;
     std::string message;
+    std::string field = {};
 };
 
 template <typename T>
@@ -42,6 +45,10 @@ using Status = Result<Ok>;
 
 inline Error make_error(std::string code, std::string message) {
     return Error{std::move(code), std::move(message)};
+}
+
+inline Error make_field_error(std::string code, std::string field, std::string message) {
+    return Error{std::move(code), std::move(message), std::move(field)};
 }
 
 }  // namespace armd

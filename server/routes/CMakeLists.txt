@@ -9,6 +9,7 @@ add_library(armd_routes STATIC
     connection_routes.cpp
     continuous_jog.cpp
     domain_json.cpp
+    domain_schemas.cpp
     estop_routes.cpp
     history_query.cpp
     history_routes.cpp
@@ -17,6 +18,7 @@ add_library(armd_routes STATIC
     jog_routes.cpp
     manual_motion.cpp
     metrics_feed.cpp
+    mode_routes.cpp
     move_routes.cpp
     pose_routes.cpp
     routes.cpp

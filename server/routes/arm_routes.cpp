@@ -2,6 +2,7 @@
 #include <memory>
 #include <numbers>
 
+#include "api/schema.hpp"
 #include "arm/dh_chain.hpp"
 #include "arm/statics.hpp"
 #include "arm/workspace.hpp"
@@ -18,11 +19,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kWorkspaceSamples = 20000;
 
-const json kStaticsSchema = {{"type", "object"},
-                             {"required", {"angles_deg"}},
-                             {"properties",
-                              {{"angles_deg", {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 5}, {"maxItems", 5}}},
-                               {"payload_g", {{"type", "number"}, {"minimum", 0}}}}}};
+const api::BodySpec kStatics{{angles_field(), {.name = "payload_g", .minimum = 0, .unit = "g", .description = "0 if absent"}}};
 
 json geometry_json(const arm::Geometry& g) {
     return {{"base_height_mm", g.base_height_m * 1000}, {"upper_arm_mm", g.upper_arm_m * 1000},
@@ -73,16 +70,11 @@ json model_json(const Domain& d) {
 }
 
 api::Response statics(const Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) return domain_error(body.error());
-    const auto q = joint_angles(**body);
-    if (!q) return bad_request(q.error());
-    Error error;
-    const double payload_g = optional_number(**body, "payload_g", error).value_or(0);
-    if (!error.code.empty()) return bad_request(error);
-    if (payload_g < 0) return bad_request(field_error("payload_g", "must not be negative"));
+    const api::Body& body = ctx.body_fields();
+    const auto q = joint_angles(body);
+    const double payload_g = body.optional_number("payload_g").value_or(0);
     json joints = json::array();
-    const auto loads = arm::torque_loads(d.arm, *q, payload_g / 1000);
+    const auto loads = arm::torque_loads(d.arm, q, payload_g / 1000);
     for (std::size_t i = 0; i < loads.size(); ++i) {
         joints.push_back({{"name", arm::kJointNames[i]},
                           {"torque_nm", loads[i].torque_nm},
@@ -93,7 +85,7 @@ api::Response statics(const Domain& d, api::RequestContext& ctx) {
                           {"within_rating", loads[i].within_rating()}});
     }
     json out = {{"payload_g", payload_g}, {"joints", joints}, {"max_payload_g", nullptr}, {"limiting_joint", nullptr}};
-    if (const auto limit = arm::max_payload(d.arm, *q)) {
+    if (const auto limit = arm::max_payload(d.arm, q)) {
         out["max_payload_g"] = limit->max_payload_kg * 1000;
         if (limit->limiting_joint >= 0) out["limiting_joint"] = arm::kJointNames[static_cast<std::size_t>(limit->limiting_joint)];
     } else {
@@ -122,17 +114,17 @@ void add_arm_routes(api::Server& server, Domain& d) {
     auto& r = server.router();
     r.add("GET", "/api/arm/model",
           {.summary = "Geometry, D-H table, joint limits, gripper, sensor mount, table layout",
-           .access = api::Access::public_read, .response_schema = {{"type", "object"}}},
+           .access = api::Access::public_read, .response_schema = api::schema::ref("ArmModel")},
           api::SyncHandler([&d](api::RequestContext&) { return api::json_response(model_json(d)); }));
     r.add("POST", "/api/arm/statics",
           {.summary = "Holding torque per joint against its rating for a pose and payload; maximum payload",
-           .access = api::Access::public_read, .request_schema = kStaticsSchema, .response_schema = {{"type", "object"}}},
+           .access = api::Access::public_read, .body = kStatics, .response_schema = api::schema::ref("Statics")},
           api::SyncHandler([&d](api::RequestContext& ctx) { return statics(d, ctx); }));
     // Sampling takes a noticeable moment and the arm does not change while the server runs.
     auto cache = std::make_shared<std::optional<json>>();
     r.add("GET", "/api/arm/workspace",
           {.summary = "Reach and envelope of the workspace (sampled once)", .access = api::Access::public_read,
-           .response_schema = {{"type", "object"}}},
+           .response_schema = api::schema::ref("Workspace")},
           api::SyncHandler([&d, cache](api::RequestContext&) {
               if (!*cache) *cache = workspace_json(d.arm);
               return api::json_response(**cache);

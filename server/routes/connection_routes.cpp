@@ -1,4 +1,5 @@
 // POST /api/connection (connect to a URL) and DELETE /api/connection.
+#include "api/schema.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
@@ -13,21 +14,14 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const json kConnectSchema = {{"type", "object"},
-                             {"required", {"url"}},
-                             {"properties", {{"url", {{"type", "string"}, {"description", "port path, pty or tcp://host:port"}}}}}};
-const json kLinkSchema = {{"type", "object"},
-                          {"properties", {{"state", {{"type", "string"}}}, {"url", {{"type", "string"}}}, {"message", {{"type", "string"}}}}}};
+const api::BodySpec kConnect{{{.name = "url", .type = api::FieldType::string, .required = true, .minimum = 1,
+                               .description = "port path, pty or tcp://host:port"}}};
 
 // Answers once the handshake is done or after a short wait, with the link as it then is: a
 // board that needs its bootloader's seconds shows "connecting" and reports later on `link`.
 awaitable<api::Response> connect(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    auto url = required_string(**body, "url");
-    if (!url) co_return bad_request(url.error());
-    if (url->empty()) co_return bad_request(field_error("url", "must not be empty"));
-    if (auto done = co_await d.connect(*url); !done) co_return domain_error(done.error());
+    const std::string url = ctx.body_fields().string("url");
+    if (auto done = co_await d.connect(url); !done) co_return domain_error(done.error());
     (void)co_await d.device->wait_ready(3s);
     co_return api::json_response(link_json(d.device->state(), d.device_url));
 }
@@ -40,13 +34,16 @@ api::Response disconnect(Domain& d) {
 }  // namespace
 
 void add_connection_routes(api::Server& server, Domain& d) {
+    const json link = api::schema::ref("Link");
     server.router().add("POST", "/api/connection",
                         {.summary = "Connect to the board at a URL", .access = api::Access::control,
-                         .request_schema = kConnectSchema, .response_schema = kLinkSchema},
+                         .body = kConnect, .response_schema = link,
+                         .errors = {{409, {"job_running"}},
+                                    {422, {"open_failed", "bad_url", "connect_failed", "link_down"}}}},
                         api::Handler([&d](api::RequestContext& ctx) { return connect(d, ctx); }));
     server.router().add("DELETE", "/api/connection",
                         {.summary = "Close the link to the board", .access = api::Access::control,
-                         .response_schema = kLinkSchema},
+                         .response_schema = link, .errors = {{409, {"job_running"}}}},
                         api::SyncHandler([&d](api::RequestContext&) { return disconnect(d); }));
 }
 

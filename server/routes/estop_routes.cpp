@@ -1,4 +1,5 @@
 // POST /api/estop (any authenticated client) and POST /api/estop/reset (the lease holder).
+#include "api/schema.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
 #include "routes/manual_motion.hpp"
@@ -10,9 +11,6 @@ using boost::asio::awaitable;
 using nlohmann::json;
 
 namespace {
-
-const json kEstopSchema = {{"type", "object"},
-                           {"properties", {{"device", {{"type", "object"}}}, {"job", {{"type", {"object", "null"}}}}}}};
 
 awaitable<api::Response> estop(Domain& d) {
     d.manual->abort(make_error("stopped", "emergency stop"));
@@ -31,13 +29,19 @@ awaitable<api::Response> reset(Domain& d) {
 }  // namespace
 
 void add_estop_routes(api::Server& server, Domain& d) {
+    using namespace api::schema;
+    const std::vector<api::ErrorSpec> device_errors = {{422, {"link_down", "board_reset", "stopped", "locked"}},
+                                                       {503, {"timeout"}}};
     server.router().add("POST", "/api/estop",
                         {.summary = "Emergency stop: motion stops, a running job aborts",
-                         .access = api::Access::emergency, .response_schema = kEstopSchema},
+                         .access = api::Access::emergency,
+                         .response_schema = object({{"device", ref("Device")},
+                                                    {"job", with_description(nullable(ref("Job")), "the aborted job")}}),
+                         .errors = device_errors},
                         api::Handler([&d](api::RequestContext&) { return estop(d); }));
     server.router().add("POST", "/api/estop/reset",
                         {.summary = "Clear the emergency stop", .access = api::Access::control,
-                         .response_schema = kEstopSchema},
+                         .response_schema = object({{"device", ref("Device")}}), .errors = device_errors},
                         api::Handler([&d](api::RequestContext&) { return reset(d); }));
 }
 

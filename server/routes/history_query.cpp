@@ -32,6 +32,14 @@ std::optional<store::HeightClass> parse_class(std::string_view text) {
     return store::parse_height_class(text);
 }
 
+// The store names what it refuses by its own fields; the client sent query parameters.
+std::string_view query_name(std::string_view store_field) {
+    if (store_field == "time") return "from";
+    if (store_field == "height_min" || store_field == "height") return "min_height_mm";
+    if (store_field == "height_max") return "max_height_mm";
+    return store_field;
+}
+
 }  // namespace
 
 Result<store::ObjectFilter> object_filter(const api::RequestContext& ctx) {
@@ -60,7 +68,7 @@ Result<store::ObjectFilter> object_filter(const api::RequestContext& ctx) {
     filter.job_id = *job;
     if (*min_height) filter.height_min_m = **min_height / 1000;
     if (*max_height) filter.height_max_m = **max_height / 1000;
-    if (auto valid = store::validate(filter); !valid) return make_error("invalid_request", valid.error().message);
+    if (auto valid = store::validate(filter); !valid) return make_field_error("invalid_request", std::string(query_name(valid.error().field)), valid.error().message);
     return filter;
 }
 
@@ -97,7 +105,7 @@ Result<store::ObjectQuery> object_query(const api::RequestContext& ctx) {
     query.limit = limit->value_or(50);
     query.offset = offset->value_or(0);
     if (auto page = store::validate_page(query.limit, query.offset); !page)
-        return make_error("invalid_request", page.error().message);
+        return make_field_error("invalid_request", page.error().field, page.error().message);
     return query;
 }
 

@@ -1,6 +1,7 @@
 // GET /api/objects, /api/objects/stats and /api/objects.csv: the store's history queries.
 #include <cmath>
 
+#include "api/schema.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/history_query.hpp"
@@ -13,23 +14,28 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kFilterParams = {"from", "to", "class", "mode", "job", "min_height_mm",
-                                                "max_height_mm", "outcome", "order"};
+using api::Field;
+using api::FieldType;
 
-std::vector<std::string> with(std::vector<std::string> params, std::initializer_list<std::string> more) {
+std::vector<Field> filter_params() {
+    return {{.name = "from", .type = FieldType::string, .description = "ISO 8601 UTC, e.g. 2024-05-01T12:00:00Z"},
+            {.name = "to", .type = FieldType::string, .description = "ISO 8601 UTC"},
+            {.name = "class", .type = FieldType::string, .one_of = {"short", "tall", "unknown", "short_object", "tall_object", ""}},
+            {.name = "mode", .type = FieldType::integer},
+            {.name = "job", .type = FieldType::integer, .minimum = 1},
+            {.name = "min_height_mm", .unit = "mm"},
+            {.name = "max_height_mm", .unit = "mm"},
+            {.name = "outcome", .type = FieldType::string, .one_of = {"placed", "dropped", "flagged", ""}},
+            {.name = "order", .type = FieldType::string,
+             .description = "asc, desc, time, height or <time|height>_<asc|desc>; desc (newest first) if absent"}};
+}
+
+std::vector<Field> plus(std::vector<Field> params, std::initializer_list<Field> more) {
     params.insert(params.end(), more);
     return params;
 }
 
-const json kPageSchema = {{"type", "object"},
-                          {"properties", {{"total", {{"type", "integer"}}}, {"rows", {{"type", "array"}}}}}};
-const json kStatsSchema = {{"type", "object"},
-                           {"properties",
-                            {{"counts", {{"type", "object"}}},
-                             {"histogram", {{"type", "array"}}},
-                             {"mean_mm", {{"type", {"number", "null"}}}},
-                             {"stddev_mm", {{"type", {"number", "null"}}}},
-                             {"throughput_per_min", {{"type", {"number", "null"}}}}}}};
+const std::vector<api::ErrorSpec> kQueryErrors = {{400, {"invalid_request", "invalid_filter"}}, {500, {"db_error"}}};
 
 api::Response refused(const Error& error) {
     return error.code == "invalid_request" || error.code == "invalid_filter" ? bad_request(error)
@@ -124,20 +130,26 @@ api::Response csv(Domain& d, api::RequestContext& ctx) {
 }  // namespace
 
 void add_history_routes(api::Server& server, Domain& d) {
+    using namespace api::schema;
     auto& r = server.router();
+    const Field limit{.name = "limit", .type = FieldType::integer, .minimum = 0, .description = "50 if absent"};
+    const Field offset{.name = "offset", .type = FieldType::integer, .minimum = 0};
     r.add("GET", "/api/objects",
           {.summary = "Sorted objects with the store's filters, paged, with the total",
-           .access = api::Access::public_read, .response_schema = kPageSchema,
-           .query_params = with(kFilterParams, {"limit", "offset"})},
+           .access = api::Access::public_read, .response_schema = ref("ObjectPage"),
+           .query = plus(filter_params(), {limit, offset}), .errors = kQueryErrors},
           api::SyncHandler([&d](api::RequestContext& ctx) { return objects(d, ctx); }));
     r.add("GET", "/api/objects/stats",
           {.summary = "Counts, height histogram, mean and deviation, throughput",
-           .access = api::Access::public_read, .response_schema = kStatsSchema,
-           .query_params = with(kFilterParams, {"bin_mm"})},
+           .access = api::Access::public_read, .response_schema = ref("ObjectStats"),
+           .query = plus(filter_params(), {{.name = "bin_mm", .minimum = 0, .exclusive_minimum = true, .unit = "mm",
+                                            .description = "5 if absent"}}),
+           .errors = kQueryErrors},
           api::SyncHandler([&d](api::RequestContext& ctx) { return stats(d, ctx); }));
     r.add("GET", "/api/objects.csv",
           {.summary = "The filtered history as CSV", .access = api::Access::public_read,
-           .query_params = kFilterParams},
+           .response_schema = string(), .content_type = "text/csv", .query = filter_params(),
+           .errors = {{400, {"invalid_request", "invalid_filter"}}, {500, {"db_error", "export_cancelled"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return csv(d, ctx); }));
 }
 

@@ -1,6 +1,9 @@
 // POST/GET /api/jobs, GET /api/jobs/{id}, POST /api/jobs/{id}/pause|resume|stop|abort.
 #include <charconv>
 
+#include "api/schema.hpp"
+#include "store/sort_modes.hpp"
+
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
@@ -13,46 +16,27 @@ using nlohmann::json;
 
 namespace {
 
-const json kJobSchema = {{"type", "object"},
-                         {"properties",
-                          {{"id", {{"type", "integer"}}},
-                           {"mode", {{"type", "integer"}}},
-                           {"status", {{"type", "string"}}},
-                           {"step", {{"type", "string"}}},
-                           {"counts", {{"type", "object"}}}}}};
-const json kStartSchema = {{"type", "object"},
-                           {"required", {"mode"}},
-                           {"properties",
-                            {{"mode", {{"enum", {1, 2, 3}}}},
-                             {"count", {{"type", "integer"}, {"minimum", 1}}},
-                             {"until_empty_s", {{"type", "number"}, {"minimum", 0}}}}}};
-const json kPageSchema = {{"type", "object"},
-                          {"properties", {{"total", {{"type", "integer"}}}, {"rows", {{"type", "array"}}}}}};
+api::BodySpec start_spec() {
+    api::Field mode{.name = "mode", .type = api::FieldType::integer, .required = true, .description = "GET /api/modes"};
+    for (const auto& m : store::kSortModes) mode.one_of.emplace_back(m.number);
+    return {{std::move(mode),
+             {.name = "count", .type = api::FieldType::integer, .minimum = 1, .description = "objects to sort"},
+             {.name = "until_empty_s", .minimum = 0, .unit = "s",
+              .description = "stop once the sorting area stays empty this long"}}};
+}
+const api::BodySpec kStart = start_spec();
 
-Result<sorting::JobParams> job_params(const json& body) {
+sorting::JobParams job_params(const api::Body& body) {
     sorting::JobParams params;
-    const auto mode = body.find("mode");
-    if (mode == body.end() || !mode->is_number_integer()) return field_error("mode", "must be 1, 2 or 3");
-    const auto sort_mode = sorting::sort_mode_from_int(mode->get<int>());
-    if (!sort_mode) return field_error("mode", "must be 1, 2 or 3");
-    params.mode = *sort_mode;
-    if (const auto count = body.find("count"); count != body.end() && !count->is_null()) {
-        if (!count->is_number_integer()) return field_error("count", "must be an integer");
-        params.count = count->get<int>();
-    }
-    Error error;
-    params.until_empty_s = optional_number(body, "until_empty_s", error);
-    if (!error.code.empty()) return error;
-    if (auto valid = sorting::validate(params); !valid) return field_error("count", valid.error().message);
+    params.mode = *sorting::sort_mode_from_int(static_cast<int>(body.number("mode")));
+    if (const auto count = body.optional_integer("count")) params.count = static_cast<int>(*count);
+    params.until_empty_s = body.optional_number("until_empty_s");
     return params;
 }
 
 api::Response start_job(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) return domain_error(body.error());
-    const auto params = job_params(**body);
-    if (!params) return bad_request(params.error());
-    auto job = d.sorting->start_job(*params);
+    const auto params = job_params(ctx.body_fields());
+    auto job = d.sorting->start_job(params);
     if (!job) return domain_error(job.error());
     return api::json_response(job_json(*job), 201);
 }
@@ -63,7 +47,7 @@ api::Response list_jobs(Domain& d, api::RequestContext& ctx) {
     const auto offset = query_integer(ctx, "offset");
     if (!offset) return bad_request(offset.error());
     if (auto page = store::validate_page(limit->value_or(50), offset->value_or(0)); !page)
-        return bad_request(field_error("limit", page.error().message));
+        return bad_request(make_field_error("invalid_request", page.error().field, page.error().message));
     auto page = d.store->list_jobs(limit->value_or(50), offset->value_or(0));
     if (!page) return domain_error(page.error());
     json rows = json::array();
@@ -118,34 +102,45 @@ awaitable<api::Response> abort_job(Domain& d, api::RequestContext& ctx) {
     co_return api::json_response(job_json(*job));
 }
 
+std::vector<api::ErrorSpec> job_control_errors() {
+    return {{404, {"unknown_job"}}, {409, {"job_not_running", "invalid_transition", "no_job"}}};
+}
+
 void add_control(api::Server& server, Domain& d, const std::string& name,
                  Result<sorting::JobSnapshot> (sorting::SortingService::*action)()) {
     server.router().add("POST", "/api/jobs/{id}/" + name,
                         {.summary = name + " the running job", .access = api::Access::control,
-                         .response_schema = kJobSchema},
+                         .response_schema = api::schema::ref("Job"), .errors = job_control_errors()},
                         api::SyncHandler([&d, action](api::RequestContext& ctx) { return control(d, ctx, action); }));
 }
 
 }  // namespace
 
 void add_job_routes(api::Server& server, Domain& d) {
+    using namespace api::schema;
     auto& r = server.router();
     r.add("POST", "/api/jobs",
           {.summary = "Start a sort mode; 409 if a job runs", .access = api::Access::control,
-           .request_schema = kStartSchema, .response_schema = kJobSchema, .success_status = 201},
+           .body = kStart, .response_schema = ref("Job"), .success_status = 201,
+           .errors = {{400, {"invalid_parameters"}}, {409, {"job_running", "motion_running"}},
+                      {422, {"link_down", "stopped"}}, {500, {"db_error"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return start_job(d, ctx); }));
     r.add("GET", "/api/jobs",
-          {.summary = "Jobs, newest first", .access = api::Access::public_read, .response_schema = kPageSchema,
-           .query_params = {"limit", "offset"}},
+          {.summary = "Jobs, newest first", .access = api::Access::public_read, .response_schema = ref("JobPage"),
+           .query = {{.name = "limit", .type = api::FieldType::integer, .minimum = 0, .description = "50 if absent"},
+                     {.name = "offset", .type = api::FieldType::integer, .minimum = 0}},
+           .errors = {{400, {"invalid_request"}}, {500, {"db_error"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return list_jobs(d, ctx); }));
-    r.add("GET", "/api/jobs/{id}", {.summary = "One job", .access = api::Access::public_read, .response_schema = kJobSchema},
+    r.add("GET", "/api/jobs/{id}",
+          {.summary = "One job", .access = api::Access::public_read, .response_schema = ref("Job"),
+           .errors = {{404, {"unknown_job"}}, {500, {"db_error"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return get_job(d, ctx); }));
     add_control(server, d, "pause", &sorting::SortingService::pause);
     add_control(server, d, "resume", &sorting::SortingService::resume);
     add_control(server, d, "stop", &sorting::SortingService::stop);
     r.add("POST", "/api/jobs/{id}/abort",
           {.summary = "Abort the running job: the arm holds at once", .access = api::Access::emergency,
-           .response_schema = kJobSchema},
+           .response_schema = ref("Job"), .errors = job_control_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return abort_job(d, ctx); }));
 }
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "arm/kinematics.hpp"
+#include "api/schema.hpp"
 #include "motion/cartesian_path.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
@@ -21,36 +22,31 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const json kJoint = {{"type", "string"}, {"enum", {"base", "shoulder", "elbow", "wrist", "wrist_rotate", "gripper"}}};
-const json kJogSchema = {{"type", "object"},
-                         {"required", {"joint"}},
-                         {"properties",
-                          {{"joint", kJoint},
-                           {"step_deg", {{"type", "number"}}},
-                           {"target_deg", {{"type", "number"}}},
-                           {"step_mm", {{"type", "number"}, {"description", "gripper only"}}},
-                           {"target_mm", {{"type", "number"}, {"description", "gripper only"}}}}}};
-const json kContinuousSchema = {
-    {"type", "object"},
-    {"required", {"joint", "direction"}},
-    {"properties", {{"joint", kJoint}, {"direction", {{"enum", {1, -1}}}}, {"speed_deg_s", {{"type", "number"}}}}}};
-const json kCartesianSchema = {{"type", "object"},
-                               {"properties",
-                                {{"dx_mm", {{"type", "number"}}},
-                                 {"dy_mm", {{"type", "number"}}},
-                                 {"dz_mm", {{"type", "number"}}},
-                                 {"dpitch_deg", {{"type", "number"}}}}}};
-const json kArmSchema = {{"type", "object"},
-                         {"properties", {{"joints", {{"type", "array"}}}, {"gripper", {{"type", "object"}}}, {"pose", {{"type", "object"}}}}}};
+const api::BodySpec kJog{{joint_field(),
+                         {.name = "step_deg", .unit = "deg"},
+                         {.name = "target_deg", .unit = "deg"},
+                         {.name = "step_mm", .unit = "mm", .description = "gripper only"},
+                         {.name = "target_mm", .unit = "mm", .description = "gripper only"}}};
+const api::BodySpec kContinuous{{joint_field(),
+                                {.name = "direction", .type = api::FieldType::integer, .required = true, .one_of = {1, -1}},
+                                {.name = "speed_deg_s", .minimum = 0, .exclusive_minimum = true, .unit = "deg/s",
+                                 .description = "20 if absent"}}};
+const api::BodySpec kCartesian{{{.name = "dx_mm", .unit = "mm"},
+                                {.name = "dy_mm", .unit = "mm"},
+                                {.name = "dz_mm", .unit = "mm"},
+                                {.name = "dpitch_deg", .unit = "deg"}}};
 
 // The step or the target of the body, in the joint's unit: degrees, the gripper's millimetres.
-Result<double> jog_target(const json& body, bool gripper, double current) {
+Result<double> jog_target(const api::Body& body, bool gripper, double current) {
     const char* step_field = gripper ? "step_mm" : "step_deg";
     const char* target_field = gripper ? "target_mm" : "target_deg";
-    Error error;
-    const auto step = optional_number(body, step_field, error);
-    const auto target = optional_number(body, target_field, error);
-    if (!error.code.empty()) return error;
+    const char* other_step = gripper ? "step_deg" : "step_mm";
+    const char* other_target = gripper ? "target_deg" : "target_mm";
+    for (const char* other : {other_step, other_target}) {
+        if (body.has(other)) return field_error(other, std::string("is for the ") + (gripper ? "joints" : "gripper"));
+    }
+    const auto step = body.optional_number(step_field);
+    const auto target = body.optional_number(target_field);
     if (step.has_value() == target.has_value())
         return field_error(step_field, std::string("give exactly one of ") + step_field + " and " + target_field);
     return step ? current + *step : *target;
@@ -77,21 +73,19 @@ Status within_limits(const Domain& d, int joint, double target_deg_or_mm) {
 }
 
 awaitable<api::Response> jog(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    const auto joint = joint_field(**body);
-    if (!joint) co_return bad_request(joint.error());
+    const api::Body& body = ctx.body_fields();
+    const int joint = joint_index(body.string("joint"));
     auto state = d.manual->current();
     if (!state) co_return domain_error(state.error());
-    const bool gripper = *joint == kGripper;
-    const double now = gripper ? state->gripper_width_m * 1000 : state->q[*joint] / kDeg;
-    const auto target = jog_target(**body, gripper, now);
+    const bool gripper = joint == kGripper;
+    const double now = gripper ? state->gripper_width_m * 1000 : state->q[joint] / kDeg;
+    const auto target = jog_target(body, gripper, now);
     if (!target) co_return bad_request(target.error());
-    if (auto inside = within_limits(d, *joint, *target); !inside) co_return domain_error(inside.error());
+    if (auto inside = within_limits(d, joint, *target); !inside) co_return domain_error(inside.error());
     if (gripper) {
         state->gripper_width_m = *target / 1000;
     } else {
-        state->q[*joint] = *target * kDeg;
+        state->q[joint] = *target * kDeg;
     }
     if (auto moved = co_await d.manual->move_to(*state); !moved) co_return domain_error(moved.error());
     co_return api::json_response(arm_json(d.arm, d.device->state()));
@@ -99,18 +93,11 @@ awaitable<api::Response> jog(Domain& d, api::RequestContext& ctx) {
 
 awaitable<api::Response> jog_continuous(Domain& d, api::RequestContext& ctx) {
     const auto received = std::chrono::steady_clock::now();
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    const auto joint = joint_field(**body);
-    if (!joint) co_return bad_request(joint.error());
-    const auto direction = required_number(**body, "direction");
-    if (!direction) co_return bad_request(direction.error());
-    if (*direction != 1 && *direction != -1) co_return bad_request(field_error("direction", "must be 1 or -1"));
-    Error error;
-    const double speed = optional_number(**body, "speed_deg_s", error).value_or(20.0);
-    if (!error.code.empty()) co_return bad_request(error);
-    if (speed <= 0) co_return bad_request(field_error("speed_deg_s", "must be positive"));
-    if (auto started = co_await d.manual->start_continuous({*joint, static_cast<int>(*direction), speed}); !started)
+    const api::Body& body = ctx.body_fields();
+    const int joint = joint_index(body.string("joint"));
+    const auto direction = static_cast<int>(body.number("direction"));
+    const double speed = body.optional_number("speed_deg_s").value_or(20.0);
+    if (auto started = co_await d.manual->start_continuous({joint, direction, speed}); !started)
         co_return domain_error(started.error());
     // From the parsed request to its move line's write to the port (the latest line written, so
     // never less): the command path the bench holds to its goal.
@@ -130,14 +117,11 @@ awaitable<api::Response> stop(Domain& d) {
 }
 
 awaitable<api::Response> jog_cartesian(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    Error error;
-    const double dx = optional_number(**body, "dx_mm", error).value_or(0);
-    const double dy = optional_number(**body, "dy_mm", error).value_or(0);
-    const double dz = optional_number(**body, "dz_mm", error).value_or(0);
-    const double dpitch = optional_number(**body, "dpitch_deg", error).value_or(0);
-    if (!error.code.empty()) co_return bad_request(error);
+    const api::Body& body = ctx.body_fields();
+    const double dx = body.optional_number("dx_mm").value_or(0);
+    const double dy = body.optional_number("dy_mm").value_or(0);
+    const double dz = body.optional_number("dz_mm").value_or(0);
+    const double dpitch = body.optional_number("dpitch_deg").value_or(0);
     const auto state = d.manual->current();
     if (!state) co_return domain_error(state.error());
     arm::Pose target = arm::grip_pose(d.arm.geometry, state->q);
@@ -152,26 +136,32 @@ awaitable<api::Response> jog_cartesian(Domain& d, api::RequestContext& ctx) {
 }  // namespace
 
 void add_jog_routes(api::Server& server, Domain& d) {
+    using namespace api::schema;
     auto& r = server.router();
+    const json active = object({{"active", boolean()}, {"deadman_ms", integer("ms")}});
+    json started = active;
+    started["properties"]["serial_write_ms"] = with_description(number("ms"), "from the parsed request to its line on the port");
+    started["required"].push_back("serial_write_ms");
+    const auto no_jog = api::ErrorSpec{409, {"no_jog"}};
     r.add("POST", "/api/jog",
           {.summary = "Jog one joint by a step or to a target", .access = api::Access::control,
-           .request_schema = kJogSchema, .response_schema = kArmSchema},
+           .body = kJog, .response_schema = ref("Arm"), .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return jog(d, ctx); }));
     r.add("POST", "/api/jog/continuous",
           {.summary = "Jog one joint until keepalives stop (dead-man ~300 ms)", .access = api::Access::control,
-           .request_schema = kContinuousSchema, .response_schema = {{"type", "object"}}},
+           .body = kContinuous, .response_schema = started, .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return jog_continuous(d, ctx); }));
     r.add("POST", "/api/jog/keepalive",
           {.summary = "Keep a continuous jog going", .access = api::Access::control,
-           .response_schema = {{"type", "object"}}},
+           .response_schema = active, .errors = {no_jog}},
           api::SyncHandler([&d](api::RequestContext&) { return keepalive(d); }));
     r.add("POST", "/api/jog/stop",
           {.summary = "Stop any jog or manual move now; the arm holds", .access = api::Access::control,
-           .response_schema = kArmSchema},
+           .response_schema = ref("Arm"), .errors = motion_errors()},
           api::Handler([&d](api::RequestContext&) { return stop(d); }));
     r.add("POST", "/api/jog/cartesian",
           {.summary = "Move the grip point along a straight line through the IK", .access = api::Access::control,
-           .request_schema = kCartesianSchema, .response_schema = kArmSchema},
+           .body = kCartesian, .response_schema = ref("Arm"), .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return jog_cartesian(d, ctx); }));
 }
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "api/schema.hpp"
 #include "arm/inverse_kinematics.hpp"
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
@@ -18,26 +19,14 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const json kArmSchema = {{"type", "object"},
-                         {"properties", {{"joints", {{"type", "array"}}}, {"gripper", {{"type", "object"}}}, {"pose", {{"type", "object"}}}}}};
-const json kJointsSchema = {
-    {"type", "object"},
-    {"required", {"angles_deg"}},
-    {"properties",
-     {{"angles_deg", {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 5}, {"maxItems", 5}}},
-      {"gripper_mm", {{"type", "number"}}}}}};
-const json kPoseSchema = {{"type", "object"},
-                          {"required", {"x_mm", "y_mm", "z_mm", "pitch_deg"}},
-                          {"properties",
-                           {{"x_mm", {{"type", "number"}}},
-                            {"y_mm", {{"type", "number"}}},
-                            {"z_mm", {{"type", "number"}}},
-                            {"pitch_deg", {{"type", "number"}}},
-                            {"roll_deg", {{"type", "number"}}}}}};
-const json kGripperSchema = {{"type", "object"},
-                             {"properties",
-                              {{"action", {{"type", "string"}, {"enum", {"open", "close"}}}},
-                               {"opening_mm", {{"type", "number"}}}}}};
+const api::BodySpec kJoints{{angles_field(), {.name = "gripper_mm", .unit = "mm"}}};
+const api::BodySpec kPose{{{.name = "x_mm", .required = true, .unit = "mm"},
+                           {.name = "y_mm", .required = true, .unit = "mm"},
+                           {.name = "z_mm", .required = true, .unit = "mm"},
+                           {.name = "pitch_deg", .required = true, .unit = "deg"},
+                           {.name = "roll_deg", .unit = "deg", .description = "0 if absent"}}};
+const api::BodySpec kGripper{{{.name = "action", .type = api::FieldType::string, .one_of = {"open", "close"}},
+                              {.name = "opening_mm", .unit = "mm"}}};
 
 // Where the arm is, or the taught start pose for what is not known: the IK picks the solution
 // nearest to it, and a limp gripper keeps the start pose's opening.
@@ -52,20 +41,15 @@ motion::ArmState reference_state(const Domain& d) {
     return ref;
 }
 
-Result<arm::JointVector> angles_field(const Domain& d, const json& body) {
-    auto q = joint_angles(body);
-    if (!q) return q;
+Result<arm::JointVector> within_limits(const Domain& d, const api::Body& body) {
+    const auto q = joint_angles(body);
     for (int i = 0; i < arm::kJointCount; ++i) {
         const auto& joint = d.arm.joints[static_cast<std::size_t>(i)];
-        if (!joint.limits.contains((*q)[i]))
-            return make_error("joint_limit", joint.name + " " + std::to_string((*q)[i] / kDeg) +
-                                                 " deg is outside its limits");
+        if (!joint.limits.contains(q[i]))
+            return make_field_error("joint_limit", "angles_deg",
+                                    joint.name + " " + std::to_string(q[i] / kDeg) + " deg is outside its limits");
     }
     return q;
-}
-
-api::Response refused(const Error& error) {
-    return error.code == "invalid_request" ? bad_request(error) : domain_error(error);
 }
 
 awaitable<api::Response> moved(Domain& d, Status result) {
@@ -74,64 +58,43 @@ awaitable<api::Response> moved(Domain& d, Status result) {
 }
 
 awaitable<api::Response> move_joints(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    const auto q = angles_field(d, **body);
-    if (!q) co_return refused(q.error());
-    Error error;
-    const auto gripper_mm = optional_number(**body, "gripper_mm", error);
-    if (!error.code.empty()) co_return bad_request(error);
+    const api::Body& body = ctx.body_fields();
+    const auto q = within_limits(d, body);
+    if (!q) co_return domain_error(q.error());
+    const auto gripper_mm = body.optional_number("gripper_mm");
     motion::ArmState target{*q, gripper_mm ? *gripper_mm / 1000 : reference_state(d).gripper_width_m};
     co_return co_await moved(d, co_await d.manual->move_to(target));
 }
 
-Result<arm::Pose> pose_field(const json& body) {
+arm::Pose pose_field(const api::Body& body) {
     arm::Pose pose;
-    for (int axis = 0; axis < 3; ++axis) {
-        static constexpr const char* kAxes[] = {"x_mm", "y_mm", "z_mm"};
-        const auto value = required_number(body, kAxes[axis]);
-        if (!value) return value.error();
-        pose.position_m[axis] = *value / 1000;
-    }
-    const auto pitch = required_number(body, "pitch_deg");
-    if (!pitch) return pitch.error();
-    pose.pitch_rad = *pitch * kDeg;
-    Error error;
-    pose.roll_rad = optional_number(body, "roll_deg", error).value_or(0) * kDeg;
-    if (!error.code.empty()) return error;
+    pose.position_m = Eigen::Vector3d(body.number("x_mm"), body.number("y_mm"), body.number("z_mm")) / 1000;
+    pose.pitch_rad = body.number("pitch_deg") * kDeg;
+    pose.roll_rad = body.optional_number("roll_deg").value_or(0) * kDeg;
     return pose;
 }
 
 awaitable<api::Response> move_pose(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    const auto pose = pose_field(**body);
-    if (!pose) co_return bad_request(pose.error());
+    const arm::Pose pose = pose_field(ctx.body_fields());
     auto target = reference_state(d);
-    const auto q = arm::solve_ik(d.arm, *pose, target.q);
+    const auto q = arm::solve_ik(d.arm, pose, target.q);
     if (!q) co_return domain_error(q.error());
     target.q = *q;
     co_return co_await moved(d, co_await d.manual->move_to(target));
 }
 
-Result<double> gripper_width(const Domain& d, const json& body) {
+Result<double> gripper_width(const Domain& d, const api::Body& body) {
     const auto& cal = d.arm.gripper.calibration;
-    const auto action = body.find("action");
-    Error error;
-    const auto opening = optional_number(body, "opening_mm", error);
-    if (!error.code.empty()) return error;
-    if ((action != body.end()) == opening.has_value())
+    const auto action = body.optional_string("action");
+    const auto opening = body.optional_number("opening_mm");
+    if (action.has_value() == opening.has_value())
         return field_error("action", "give exactly one of action (open, close) and opening_mm");
     if (opening) return *opening / 1000;
-    if (*action == "open") return cal.open_width_m;
-    if (*action == "close") return cal.closed_width_m;
-    return field_error("action", "must be open or close");
+    return *action == "open" ? cal.open_width_m : cal.closed_width_m;
 }
 
 awaitable<api::Response> gripper(Domain& d, api::RequestContext& ctx) {
-    auto body = body_object(ctx);
-    if (!body) co_return domain_error(body.error());
-    const auto width = gripper_width(d, **body);
+    const auto width = gripper_width(d, ctx.body_fields());
     if (!width) co_return bad_request(width.error());
     co_return co_await moved(d, co_await d.manual->move_gripper(*width));
 }
@@ -140,17 +103,18 @@ awaitable<api::Response> gripper(Domain& d, api::RequestContext& ctx) {
 
 void add_move_routes(api::Server& server, Domain& d) {
     auto& r = server.router();
+    const json arm = api::schema::ref("Arm");
     r.add("POST", "/api/move/joints",
           {.summary = "Move to joint angles (power-aware plan)", .access = api::Access::control,
-           .request_schema = kJointsSchema, .response_schema = kArmSchema},
+           .body = kJoints, .response_schema = arm, .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return move_joints(d, ctx); }));
     r.add("POST", "/api/move/pose",
           {.summary = "Move the grip point to a pose through the IK; 422 out_of_reach, below_table, joint_limit",
-           .access = api::Access::control, .request_schema = kPoseSchema, .response_schema = kArmSchema},
+           .access = api::Access::control, .body = kPose, .response_schema = arm, .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return move_pose(d, ctx); }));
     r.add("POST", "/api/gripper",
           {.summary = "Open or close the gripper, or set its opening", .access = api::Access::control,
-           .request_schema = kGripperSchema, .response_schema = kArmSchema},
+           .body = kGripper, .response_schema = arm, .errors = motion_errors()},
           api::Handler([&d](api::RequestContext& ctx) { return gripper(d, ctx); }));
 }
 

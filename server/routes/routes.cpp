@@ -1,10 +1,12 @@
 #include "routes/routes.hpp"
 
+#include "routes/domain_schemas.hpp"
 #include "routes/route_groups.hpp"
 
 namespace armd::routes {
 
 void add_routes(api::Server& server, Domain& domain) {
+    add_domain_schemas(server.router());
     add_status_routes(server, domain);
     add_connection_routes(server, domain);
     add_jog_routes(server, domain);
@@ -14,6 +16,7 @@ void add_routes(api::Server& server, Domain& domain) {
     add_history_routes(server, domain);
     add_arm_routes(server, domain);
     add_pose_routes(server, domain);
+    add_mode_routes(server, domain);
     add_sim_routes(server, domain);
 }
 

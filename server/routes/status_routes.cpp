@@ -1,4 +1,5 @@
 // GET /api/status and GET /api/ports.
+#include "api/schema.hpp"
 #include "device/serial_ports.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/route_groups.hpp"
@@ -8,18 +9,6 @@ namespace armd::routes {
 using nlohmann::json;
 
 namespace {
-
-const json kStatusSchema = {
-    {"type", "object"},
-    {"properties",
-     {{"link", {{"type", "object"}}},
-      {"device", {{"type", "object"}}},
-      {"joints", {{"type", "array"}}},
-      {"gripper", {{"type", "object"}}},
-      {"pose", {{"type", {"object", "null"}}}},
-      {"ir", {{"type", {"object", "null"}}}},
-      {"job", {{"type", {"object", "null"}}}},
-      {"lease", {{"type", "object"}}}}}};
 
 json status_json(api::Server& server, const Domain& d) {
     const auto& s = d.device->state();
@@ -48,18 +37,29 @@ json ports_json() {
     return ports;
 }
 
+json ports_schema() {
+    using namespace api::schema;
+    return array(object({{"path", string()},
+                         {"description", string()},
+                         {"usb_vendor_id", nullable(integer())},
+                         {"usb_product_id", nullable(integer())},
+                         {"serial", string()},
+                         {"manufacturer", string()},
+                         {"product", string()}}));
+}
+
 }  // namespace
 
 void add_status_routes(api::Server& server, Domain& d) {
     server.router().add("GET", "/api/status",
                         {.summary = "Link, device, joints, gripper, grip pose, latest IR reading, job, lease",
-                         .access = api::Access::public_read, .response_schema = kStatusSchema},
+                         .access = api::Access::public_read, .response_schema = api::schema::ref("Status")},
                         api::SyncHandler([&server, &d](api::RequestContext&) {
                             return api::json_response(status_json(server, d));
                         }));
     server.router().add("GET", "/api/ports",
                         {.summary = "Serial ports the host sees", .access = api::Access::public_read,
-                         .response_schema = {{"type", "array"}}},
+                         .response_schema = ports_schema()},
                         api::SyncHandler([](api::RequestContext&) { return api::json_response(ports_json()); }));
 }
 

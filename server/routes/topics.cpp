@@ -1,5 +1,6 @@
 #include "routes/topics.hpp"
 
+#include "api/schema.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/manual_motion.hpp"
 
@@ -7,13 +8,32 @@ namespace armd::routes {
 
 using nlohmann::json;
 
+namespace {
+
+// Each topic with the schema of its data (components of domain_schemas.cpp); the document shows
+// the whole message as components.schemas["ws.<topic>"].
+struct TopicSpec {
+    const char* name;
+    api::TopicKind kind;
+    const char* data;
+};
+
+constexpr TopicSpec kTopics[] = {
+    {"ir", api::TopicKind::sample, "IrSample"},  {"joints", api::TopicKind::sample, "Arm"},
+    {"link", api::TopicKind::event, "Link"},     {"job", api::TopicKind::event, "Job"},
+    {"object", api::TopicKind::event, "SortedObject"}, {"carried_object", api::TopicKind::event, "CarriedObject"},
+};
+
+}  // namespace
+
 Topics::Topics(api::Server& server, Domain& domain) : server_(server), d_(domain) {
-    auto& hub = server_.hub();
-    hub.add_topic("ir", api::TopicKind::sample);
-    hub.add_topic("joints", api::TopicKind::sample);
-    hub.add_topic("link", api::TopicKind::event);
-    hub.add_topic("job", api::TopicKind::event);
-    hub.add_topic("object", api::TopicKind::event);
+    using namespace api::schema;
+    for (const auto& topic : kTopics) {
+        server_.hub().add_topic(topic.name, topic.kind);
+        server_.router().add_schema(std::string("ws.") + topic.name, topic_message(topic.name, ref(topic.data)));
+    }
+    server_.router().add_schema("ws.client.jog_keepalive", typed_message("jog_keepalive", {{"lease_id", string()}}));
+    server_.router().add_schema("ws.reply.jog_keepalive", typed_message("jog_keepalive", {{"active", boolean()}}));
     server_.on_ws_message("jog_keepalive", [this](api::WsContext& ws, const json& message) { keepalive(ws, message); });
 }
 

@@ -14,19 +14,14 @@ Eigen::Vector3d grip_point(const arm::ArmConfig& arm, const TaughtPose& pose) {
 Destinations::Destinations(const arm::ArmConfig& arm, const TaughtPoses& poses, SortMode mode)
     : arm_(arm), poses_(poses), mode_(mode) {}
 
+// The table names the taught pose of each destination; a slot placement's pose is its area's slot 0.
 Result<Destination> Destinations::next(store::HeightClass height_class) const {
+    const store::SortModeInfo& mode = info(mode_);
+    const std::string name(store::destination_for(mode, height_class));
+    if (mode.placement == store::Placement::drop) return Destination{name, grip_point(arm_, *find_pose(poses_, name)), false};
     const bool tall = height_class == store::HeightClass::tall_object;
-    switch (mode_) {
-        case SortMode::bucket:
-            return Destination{"bucket", grip_point(arm_, poses_.bucket), false};
-        case SortMode::by_bucket:
-            return tall ? Destination{"bucket_right", grip_point(arm_, poses_.bucket_right), false}
-                        : Destination{"bucket_left", grip_point(arm_, poses_.bucket_left), false};
-        case SortMode::by_area: break;
-    }
     const PlacementArea& area = tall ? poses_.area_tall : poses_.area_short;
     const int slot = tall ? next_tall_ : next_short_;
-    const std::string name = tall ? "area_tall" : "area_short";
     if (slot >= area.grid.slot_count())
         return make_error("area_full", "the " + std::string(tall ? "tall" : "short") + " placement area is full (" +
                                            std::to_string(area.grid.slot_count()) +
@@ -37,7 +32,7 @@ Result<Destination> Destinations::next(store::HeightClass height_class) const {
 }
 
 void Destinations::fill(store::HeightClass height_class) {
-    if (mode_ != SortMode::by_area) return;
+    if (info(mode_).placement != store::Placement::slot) return;
     ++(height_class == store::HeightClass::tall_object ? next_tall_ : next_short_);
 }
 

@@ -1,9 +1,11 @@
 #pragma once
-// The paper's three autonomous programs and where each sends an object of a class.
+// The paper's three autonomous programs, named for the procedures; their numbers and destinations
+// are the store's table (store/sort_modes.hpp).
 #include <optional>
 #include <string_view>
 
 #include "store/records.hpp"
+#include "store/sort_modes.hpp"
 
 namespace armd::sorting {
 
@@ -15,5 +17,6 @@ enum class SortMode {
 
 std::optional<SortMode> sort_mode_from_int(int mode);
 inline int to_int(SortMode mode) { return static_cast<int>(mode); }
+const store::SortModeInfo& info(SortMode mode);
 
 }  // namespace armd::sorting

@@ -36,6 +36,7 @@ add_library(armd_store
     object_rows.cpp
     objects.cpp
     records.cpp
+    sort_modes.cpp
     sql_filter.cpp
     statistics.cpp
     store.cpp

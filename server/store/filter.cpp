@@ -3,12 +3,14 @@
 #include <cmath>
 #include <string>
 
+#include "store/sort_modes.hpp"
+
 namespace armd::store {
 
 namespace {
 
 Error invalid(std::string_view field, std::string_view why) {
-    return make_error("invalid_filter", std::string(field) + ": " + std::string(why));
+    return make_field_error("invalid_filter", std::string(field), std::string(field) + ": " + std::string(why));
 }
 
 }  // namespace
@@ -17,9 +19,7 @@ Status validate(const ObjectFilter& filter) {
     if (filter.from && filter.to && *filter.from > *filter.to) {
         return invalid("time", "from is after to");
     }
-    if (filter.mode && (*filter.mode < 1 || *filter.mode > 3)) {
-        return invalid("mode", "must be 1, 2 or 3");
-    }
+    if (filter.mode && !find_sort_mode(*filter.mode)) return invalid("mode", "must be " + sort_mode_numbers());
     if (filter.job_id && *filter.job_id < 1) return invalid("job", "must be a job id (>= 1)");
     if (filter.height_min_m && !std::isfinite(*filter.height_min_m)) {
         return invalid("height_min", "must be a finite number");

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "store/filter.hpp"
+#include "store/sort_modes.hpp"
 #include "store/sql_filter.hpp"
 
 namespace armd::store {
@@ -44,7 +45,7 @@ std::string_view count_column(Outcome outcome, HeightClass height_class) {
 
 Result<Job> create_job(Database& db, int mode, const std::string& parameters_json,
                        Timestamp started_at) {
-    if (mode < 1 || mode > 3) return make_error("invalid_job", "mode: must be 1, 2 or 3");
+    if (!find_sort_mode(mode)) return make_field_error("invalid_job", "mode", "mode: must be " + sort_mode_numbers());
     if (!nlohmann::json::accept(parameters_json)) {
         return make_error("invalid_job", "parameters: not a JSON document");
     }

@@ -231,7 +231,7 @@ TEST(OpenApi, DocumentMatchesTheRouteTable) {
     auto reply = http_request(ts.port(), "GET", "/api/openapi.json");
     ASSERT_EQ(reply.status, 200);
     const auto doc = reply.json();
-    EXPECT_EQ(doc["openapi"], "3.0.3");
+    EXPECT_EQ(doc["openapi"], "3.1.0");
     std::size_t routes = 0;
     ts.on_io([&] {
         for (const Route& route : ts.server().router().routes()) {

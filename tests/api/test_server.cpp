@@ -63,7 +63,7 @@ void TestServer::add_demo_routes() {
     Router& router = server_->router();
     router.add("GET", "/api/echo/{id}",
                {.summary = "Echo a path parameter", .access = Access::public_read,
-                .response_schema = {{"type", "object"}}, .query_params = {"q"}},
+                .response_schema = {{"type", "object"}}, .query = {{.name = "q", .type = FieldType::string}}},
                SyncHandler([](RequestContext& ctx) {
                    return json_response({{"id", ctx.param("id")},
                                          {"q", ctx.query("q").value_or("")},
@@ -73,8 +73,7 @@ void TestServer::add_demo_routes() {
                {.summary = "A literal sibling of /api/echo/{id}", .access = Access::public_read},
                SyncHandler([](RequestContext&) { return json_response({{"stats", true}}); }));
     router.add("POST", "/api/echo",
-               {.summary = "Echo a JSON body", .access = Access::token,
-                .request_schema = {{"type", "object"}}},
+               {.summary = "Echo a JSON body", .access = Access::token},
                SyncHandler([](RequestContext& ctx) {
                    auto body = ctx.json();
                    if (!body) return error_response(body.error());

@@ -15,4 +15,7 @@ target_compile_definitions(armd_app_tests PRIVATE
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(armd_app_tests armd)
 armd_warnings(armd_app_tests)
-gtest_discover_tests(armd_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app RUN_SERIAL TRUE)
+# Each exchange goes to the contract log, checked by contract.exchanges after the whole suite.
+gtest_discover_tests(armd_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app RUN_SERIAL TRUE
+    ENVIRONMENT "ARMD_CONTRACT_LOG=${ARMD_CONTRACT_LOG}"
+    FIXTURES_SETUP contract_exchanges FIXTURES_REQUIRED contract_log)

@@ -1,5 +1,8 @@
 // Every control route without a token, with a wrong one, from a foreign Origin, and without the
 // lease; two clients contending for the lease; an estop from a client without it.
+#include <algorithm>
+#include <cctype>
+
 #include "fixture.hpp"
 
 namespace armd::app::test {
@@ -7,13 +10,44 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::pair<std::string, std::string>> kControlRoutes = {
-    {"POST", "/api/connection"}, {"DELETE", "/api/connection"}, {"POST", "/api/jog"},
-    {"POST", "/api/jog/continuous"}, {"POST", "/api/jog/keepalive"}, {"POST", "/api/jog/stop"},
-    {"POST", "/api/jog/cartesian"}, {"POST", "/api/move/joints"}, {"POST", "/api/move/pose"},
-    {"POST", "/api/gripper"}, {"POST", "/api/estop"}, {"POST", "/api/estop/reset"}, {"POST", "/api/jobs"},
-    {"POST", "/api/jobs/1/pause"}, {"POST", "/api/jobs/1/resume"}, {"POST", "/api/jobs/1/stop"},
-    {"POST", "/api/jobs/1/abort"}, {"POST", "/api/poses/start/teach"}, {"POST", "/api/calibration/baseline"}};
+struct ControlRoute {
+    std::string method;
+    std::string path;  // the pattern with every {parameter} as 1
+    bool leased;       // control (needs the lease) rather than emergency
+};
+
+std::string upper(std::string text) {
+    for (auto& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return text;
+}
+
+std::string concrete(const std::string& pattern) {
+    std::string out;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '{') {
+            out += pattern[i];
+            continue;
+        }
+        out += '1';
+        i = pattern.find('}', i);
+    }
+    return out;
+}
+
+// Every route the served document declares as control or emergency, so a new route is covered
+// the moment it is registered.
+std::vector<ControlRoute> control_routes(const ServeProcess& server) {
+    const auto document = http(server.port(), "GET", "/api/openapi.json").json();
+    std::vector<ControlRoute> routes;
+    for (const auto& [pattern, operations] : document.at("paths").items()) {
+        for (const auto& [method, operation] : operations.items()) {
+            const std::string access = operation.value("x-armd-access", "");
+            if (access == "control" || access == "emergency")
+                routes.push_back({upper(method), concrete(pattern), access == "control"});
+        }
+    }
+    return routes;
+}
 
 class Auth : public ServeSuite {
 protected:
@@ -23,8 +57,20 @@ protected:
     int sources_ = 0;
 };
 
+TEST_F(Auth, TheControlRoutesComeFromTheDocument) {
+    const auto routes = control_routes(server());
+    const auto has = [&](const std::string& method, const std::string& path) {
+        return std::ranges::any_of(routes, [&](const ControlRoute& r) { return r.method == method && r.path == path; });
+    };
+    EXPECT_GE(routes.size(), 19u);
+    EXPECT_TRUE(has("POST", "/api/jog"));
+    EXPECT_TRUE(has("POST", "/api/estop"));
+    EXPECT_TRUE(has("POST", "/api/jobs/1/abort"));
+    EXPECT_FALSE(has("GET", "/api/status"));
+}
+
 TEST_F(Auth, EveryControlRouteRefusesAMissingOrWrongToken) {
-    for (const auto& [method, path] : kControlRoutes) {
+    for (const auto& [method, path, leased] : control_routes(server())) {
         const auto none = http(server().port(), method, path, {{"Origin", server().origin()}}, "{}", next_source());
         EXPECT_EQ(none.status, 401) << method << ' ' << path;
         const auto wrong = http(server().port(), method, path,
@@ -34,7 +80,7 @@ TEST_F(Auth, EveryControlRouteRefusesAMissingOrWrongToken) {
 }
 
 TEST_F(Auth, EveryControlRouteRefusesAForeignOrigin) {
-    for (const auto& [method, path] : kControlRoutes) {
+    for (const auto& [method, path, leased] : control_routes(server())) {
         const auto reply = http(server().port(), method, path,
                                 {{"Origin", "http://evil.example"}, {"X-Api-Key", server().token()}}, "{}");
         EXPECT_EQ(reply.status, 403) << method << ' ' << path;
@@ -42,8 +88,8 @@ TEST_F(Auth, EveryControlRouteRefusesAForeignOrigin) {
 }
 
 TEST_F(Auth, LeasedRoutesRefuseAClientWithoutTheLease) {
-    for (const auto& [method, path] : kControlRoutes) {
-        if (path == "/api/estop" || path.ends_with("/abort")) continue;
+    for (const auto& [method, path, leased] : control_routes(server())) {
+        if (!leased) continue;
         const auto reply = http(server().port(), method, path, server().auth(), "{}");
         EXPECT_EQ(reply.status, 409) << method << ' ' << path << ' ' << reply.body;
     }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -39,6 +40,22 @@ bool bindable(std::uint16_t port) {
     const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
     ::close(fd);
     return free;
+}
+
+// With ARMD_CONTRACT_LOG set (ctest sets it), every exchange goes to that file as one JSON line,
+// for the contract test that validates them all against the served OpenAPI document. Lines are
+// appended whole, so the serial test processes of a run add to one file.
+void record(const nlohmann::json& exchange) {
+    const char* path = std::getenv("ARMD_CONTRACT_LOG");
+    if (!path || !*path) return;
+    std::ofstream(path, std::ios::app) << exchange.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+}
+
+void record_reply(const std::string& method, const std::string& target, const Reply& reply) {
+    nlohmann::json exchange = {{"method", method}, {"target", target}, {"status", reply.status},
+                               {"content_type", reply.content_type}};
+    if (reply.content_type.starts_with("application/json")) exchange["body"] = reply.json();
+    record(exchange);
 }
 
 }  // namespace
@@ -95,8 +112,10 @@ Reply http(std::uint16_t port, const std::string& method, const std::string& tar
     beast::http::read(stream, buffer, parser, ec);
     if (ec) return {};
     const auto& response = parser.get();
-    return {static_cast<int>(response.result_int()), std::string(response[beast::http::field::content_type]),
-            response.body()};
+    Reply reply{static_cast<int>(response.result_int()), std::string(response[beast::http::field::content_type]),
+                response.body()};
+    record_reply(method, target, reply);
+    return reply;
 }
 
 struct WebSocket::Impl {
@@ -125,6 +144,7 @@ bool WebSocket::connect(std::uint16_t port, const std::string& origin) {
 }
 
 void WebSocket::send(const nlohmann::json& message) {
+    record({{"ws_sent", message}});
     beast::error_code ec;
     impl_->ws.text(true);
     impl_->ws.write(asio::buffer(message.dump()), ec);
@@ -134,7 +154,9 @@ std::optional<nlohmann::json> WebSocket::read(std::chrono::milliseconds timeout)
     std::optional<nlohmann::json> out;
     impl_->buffer.clear();
     impl_->ws.async_read(impl_->buffer, [&](beast::error_code ec, std::size_t) {
-        if (!ec) out = nlohmann::json::parse(beast::buffers_to_string(impl_->buffer.data()), nullptr, false);
+        if (ec) return;
+        out = nlohmann::json::parse(beast::buffers_to_string(impl_->buffer.data()), nullptr, false);
+        record({{"ws_received", *out}});
     });
     impl_->io.restart();
     impl_->io.run_for(timeout);

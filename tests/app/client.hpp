@@ -1,6 +1,7 @@
 #pragma once
 // Clients for the integration tests: one HTTP request per connection, and a WebSocket. Every
-// read has a deadline; nothing sleeps.
+// read has a deadline; nothing sleeps. With ARMD_CONTRACT_LOG set, every answer and WebSocket
+// message (both ways) is appended to that file for the contract tests (tests/contract).
 #include <chrono>
 #include <cstdint>
 #include <memory>

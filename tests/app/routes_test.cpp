@@ -115,6 +115,33 @@ TEST_F(Routes, JobParametersAreValidated) {
     EXPECT_EQ(post("/api/jobs").code(), "invalid_json");
 }
 
+TEST_F(Routes, ModesComeFromOneTable) {
+    const auto modes = server().get("/api/modes").json()["modes"];
+    ASSERT_EQ(modes.size(), 3u) << modes;
+    EXPECT_EQ(modes[1]["number"], 2);
+    EXPECT_EQ(modes[1]["destinations"]["short"], "bucket_left");
+    EXPECT_EQ(modes[1]["destinations"]["tall"], "bucket_right");
+    EXPECT_EQ(modes[2]["placement"], "slot");
+    const auto refused = post("/api/jobs", {{"mode", 4}}).json()["error"];
+    EXPECT_EQ(refused["field"], "mode");
+    EXPECT_EQ(refused["message"], "mode: must be 1, 2 or 3");
+}
+
+TEST_F(Routes, BodyErrorsNameTheFieldAsAMember) {
+    const auto wrong_type = post("/api/move/pose", {{"x_mm", "far"}, {"y_mm", 0}, {"z_mm", 100}, {"pitch_deg", 0}});
+    EXPECT_EQ(wrong_type.status, 400);
+    EXPECT_EQ(wrong_type.json()["error"]["field"], "x_mm") << wrong_type.body;
+    const auto missing = post("/api/move/pose", {{"x_mm", 100}, {"y_mm", 0}, {"z_mm", 100}});
+    EXPECT_EQ(missing.json()["error"]["field"], "pitch_deg") << missing.body;
+    const auto unknown = post("/api/jog", {{"joint", "base"}, {"step_deg", 1}, {"speed", 2}});
+    EXPECT_EQ(unknown.status, 400);
+    EXPECT_EQ(unknown.json()["error"]["field"], "speed") << unknown.body;
+    const auto angles = post("/api/move/joints", {{"angles_deg", {0, 90, -90}}});
+    EXPECT_EQ(angles.json()["error"]["field"], "angles_deg") << angles.body;
+    const auto filter = server().get("/api/objects?min_height_mm=50&max_height_mm=10").json()["error"];
+    EXPECT_EQ(filter["field"], "min_height_mm") << filter;
+}
+
 TEST_F(Routes, ConnectionNeedsAUrl) {
     EXPECT_EQ(post("/api/connection", json::object()).status, 400);
     EXPECT_EQ(post("/api/connection", {{"url", ""}}).status, 400);
@@ -132,7 +159,8 @@ TEST_F(Routes, OpenApiListsEveryRoute) {
         {"post", "/api/jobs/{id}/abort"}, {"get", "/api/objects"}, {"get", "/api/objects/stats"},
         {"get", "/api/objects.csv"}, {"get", "/api/arm/model"}, {"post", "/api/arm/statics"},
         {"get", "/api/arm/workspace"}, {"get", "/api/poses"}, {"post", "/api/poses/{name}/teach"},
-        {"post", "/api/calibration/baseline"}, {"get", "/api/sim"}, {"get", "/metrics"}, {"get", "/api/openapi.json"}};
+        {"post", "/api/calibration/baseline"}, {"get", "/api/sim"}, {"get", "/metrics"}, {"get", "/api/openapi.json"},
+        {"get", "/api/modes"}};
     for (const auto& [method, path] : routes)
         EXPECT_TRUE(doc["paths"].contains(path) && doc["paths"][path].contains(method)) << method << ' ' << path;
 }

@@ -1,0 +1,223 @@
+#include "routes/domain_schemas.hpp"
+
+#include "api/schema.hpp"
+#include "sorting/taught_poses.hpp"
+#include "store/sort_modes.hpp"
+
+namespace armd::routes {
+
+using nlohmann::json;
+using namespace api::schema;
+
+namespace {
+
+json mode_number() {
+    json numbers = json::array();
+    for (const auto& mode : store::kSortModes) numbers.push_back(mode.number);
+    return {{"type", "integer"}, {"enum", numbers}};
+}
+
+json counters() {
+    std::vector<Property> counts;
+    for (const char* name : {"bad_crc", "timeouts", "firmware_errors", "resends", "resets", "disconnects", "ir_samples"})
+        counts.push_back({name, integer()});
+    return object(std::move(counts));
+}
+
+void add_device(api::Router& r) {
+    r.add_schema("Link", object({{"state", text({"disconnected", "connecting", "ready", "fault"})},
+                                 {"url", string()},
+                                 {"message", string()},
+                                 optional("firmware", object({{"version", string()},
+                                                              {"protocol", integer()},
+                                                              {"reset_cause", string()}}))}));
+    r.add_schema("Device", object({{"state", string()},
+                                   {"estop", boolean()},
+                                   {"alarm", boolean()},
+                                   {"moving", boolean()},
+                                   {"board_time_ms", integer("ms")},
+                                   {"counters", counters()},
+                                   optional("last_alarm", object({{"code", integer()}, {"text", string()}}))}));
+    r.add_schema("Joint", object({{"name", text({"base", "shoulder", "elbow", "wrist", "wrist_rotate"})},
+                                  {"angle_deg", with_description(nullable(number("deg")), "null while the servo is limp")},
+                                  {"pulse_us", integer("us")},
+                                  {"min_deg", number("deg")},
+                                  {"max_deg", number("deg")},
+                                  {"moving", boolean()}}));
+    r.add_schema("Gripper", object({{"opening_mm", nullable(number("mm"))},
+                                    {"pulse_us", integer("us")},
+                                    {"min_mm", number("mm")},
+                                    {"max_mm", number("mm")},
+                                    {"moving", boolean()}}));
+    r.add_schema("Pose", object({{"x_mm", number("mm")},
+                                 {"y_mm", number("mm")},
+                                 {"z_mm", number("mm")},
+                                 {"pitch_deg", number("deg")},
+                                 {"roll_deg", number("deg")}}));
+    r.add_schema("Arm", object({{"joints", array(ref("Joint"), 5)},
+                                {"gripper", ref("Gripper")},
+                                {"pose", with_description(nullable(ref("Pose")), "null unless every joint is known")}}));
+    r.add_schema("IrSample", object({{"raw", integer()},
+                                     {"volts", number("V")},
+                                     {"distance_mm", number("mm")},
+                                     {"t_ms", integer("ms")},
+                                     {"ambiguous", boolean()}}));
+}
+
+void add_jobs(api::Router& r) {
+    r.add_schema("Counts", object({{"short", integer()}, {"tall", integer()}, {"flagged", integer()},
+                                   {"dropped", integer()}, {"sorted", integer()}}));
+    r.add_schema("Job", object({{"id", integer()},
+                                {"mode", mode_number()},
+                                {"status", text({"running", "pausing", "paused", "stopping", "completed", "stopped",
+                                                 "aborted", "error", "interrupted"})},
+                                optional("step", with_description(text({"starting", "measuring", "picking", "verifying",
+                                                                        "placing", "returning", "idle"}),
+                                                                  "live jobs only")),
+                                {"message", string()},
+                                {"count", nullable(integer())},
+                                {"until_empty_s", nullable(number("s"))},
+                                optional("parameters", with_description(object({{"mode", mode_number()},
+                                                                                 optional("count", integer()),
+                                                                                 optional("until_empty_s", number("s"))}),
+                                                                         "stored jobs only: as started")),
+                                {"counts", ref("Counts")},
+                                {"started_at", with_description(string(), "ISO 8601 UTC")},
+                                {"ended_at", nullable(string())}}));
+    r.add_schema("JobPage", object({{"total", integer()}, {"rows", array(ref("Job"))}}));
+    r.add_schema("SortedObject", object({{"id", integer()},
+                                         {"job_id", integer()},
+                                         {"time", with_description(string(), "ISO 8601 UTC")},
+                                         {"mode", mode_number()},
+                                         {"class", text({"short", "tall", "unknown"})},
+                                         {"height_mm", number("mm")},
+                                         {"distance_mm", number("mm")},
+                                         {"confidence", number()},
+                                         {"destination", string()},
+                                         {"cycle_ms", number("ms")},
+                                         {"outcome", text({"placed", "dropped", "flagged"})},
+                                         {"raw_samples", array(integer())}}));
+    r.add_schema("ObjectPage", object({{"total", integer()}, {"rows", array(ref("SortedObject"))}}));
+    r.add_schema("ObjectStats",
+                 object({{"counts", with_description(map_of(integer()), "total, and per class and per outcome")},
+                         {"classes", array(object({{"class", text({"short", "tall", "unknown"})},
+                                                   {"count", integer()},
+                                                   {"mean_mm", number("mm")},
+                                                   {"stddev_mm", number("mm")}}))},
+                         {"histogram", array(object({{"from_mm", number("mm")}, {"to_mm", number("mm")}, {"count", integer()}}))},
+                         {"bin_mm", number("mm")},
+                         {"mean_mm", nullable(number("mm"))},
+                         {"stddev_mm", nullable(number("mm"))},
+                         {"throughput_per_min", nullable(number())}}));
+    r.add_schema("CarriedObject",
+                 object({{"phase", string()},
+                         {"fate", string()},
+                         optional("object_id", integer()),
+                         optional("height_mm", number("mm"))}));
+}
+
+json placed_area() {
+    return object({{"name", string()}, {"x_mm", number("mm")}, {"y_mm", number("mm")},
+                   optional("width_mm", number("mm")), optional("depth_mm", number("mm")),
+                   optional("radius_mm", number("mm")), optional("rows", integer()), optional("cols", integer())});
+}
+
+void add_arm(api::Router& r) {
+    std::vector<Property> geometry;
+    for (const char* name : {"base_height_mm", "upper_arm_mm", "forearm_mm", "grip_mm", "tool_mm", "table_z_mm"})
+        geometry.push_back({name, number("mm")});
+    r.add_schema("ArmModel",
+                 object({{"name", string()},
+                         {"geometry", object(std::move(geometry))},
+                         {"tool_mm", number("mm")},
+                         {"dh", array(object({{"joint", string()}, {"a_mm", number("mm")}, {"alpha_deg", number("deg")},
+                                              {"d_mm", number("mm")}, {"theta_offset_deg", number("deg")}}), 5)},
+                         {"joints", array(object({{"name", string()}, {"channel", integer()}, {"min_deg", number("deg")},
+                                                  {"max_deg", number("deg")}, {"servo", string()},
+                                                  {"rated_torque_nm", number("N m")}}), 5)},
+                         {"gripper", object({{"channel", integer()}, {"min_mm", number("mm")}, {"max_mm", number("mm")}})},
+                         {"sensor_mount", object({{"origin_mm", array(number("mm"), 3)}, {"direction", array(number(), 3)}})},
+                         {"layout", object({{"sorting_area", placed_area()},
+                                            {"bins", array(placed_area())},
+                                            {"areas", array(placed_area())}})}}));
+    r.add_schema("Statics",
+                 object({{"payload_g", number("g")},
+                         {"joints", array(object({{"name", string()}, {"torque_nm", number("N m")}, {"rated_nm", number("N m")},
+                                                  {"torque_kgcm", number("kg cm")}, {"rated_kgcm", number("kg cm")},
+                                                  {"ratio", number()}, {"within_rating", boolean()}}), 5)},
+                         {"max_payload_g", nullable(number("g"))},
+                         {"limiting_joint", nullable(string())},
+                         optional("overloaded", with_description(string(), "why no payload can be held"))}));
+    r.add_schema("Workspace",
+                 object({{"samples", integer()}, {"kept", integer()}, {"max_radius_mm", number("mm")},
+                         {"max_reach_mm", number("mm")}, {"z_min_mm", number("mm")}, {"z_max_mm", number("mm")},
+                         {"envelope", array(object({{"z_min_mm", number("mm")}, {"z_max_mm", number("mm")},
+                                                    {"radius_min_mm", number("mm")}, {"radius_max_mm", number("mm")},
+                                                    {"points", integer()}}))}}));
+}
+
+void add_poses(api::Router& r) {
+    std::vector<Property> poses;
+    for (const std::string_view name : sorting::kPoseNames) {
+        std::vector<Property> pose{{"joints_deg", array(number("deg"), 5)},
+                                   {"gripper_mm", number("mm")},
+                                   {"grip_mm", with_description(array(number("mm"), 3), "the grip point, x y z")}};
+        if (name.starts_with("area_"))
+            pose.push_back({"grid", object({{"rows", integer()}, {"cols", integer()}, {"pitch_mm", array(number("mm"), 2)}})});
+        poses.push_back({std::string(name), object(std::move(pose))});
+    }
+    r.add_schema("Poses", object({{"poses", object(std::move(poses))},
+                                  {"thresholds", object({{"baseline_mm", number("mm")},
+                                                         {"tall_below_mm", number("mm")},
+                                                         {"empty_margin_mm", number("mm")}})}}));
+    r.add_schema("SortModes",
+                 object({{"modes", array(object({{"number", integer()},
+                                                 {"name", string()},
+                                                 {"summary", string()},
+                                                 {"destinations", object({{"short", string()}, {"tall", string()}})},
+                                                 {"placement", text({"drop", "slot"})}}))}}));
+}
+
+void add_sim(api::Router& r) {
+    r.add_schema("SimTruth",
+                 object({{"time_s", number("s")},
+                         {"current_ma", number("mA")},
+                         {"peak_current_ma", number("mA")},
+                         {"servos", array(object({{"channel", integer()}, {"position_us", number("us")},
+                                                  {"commanded_us", number("us")}, {"moving", boolean()},
+                                                  {"current_ma", number("mA")}}))},
+                         {"grip_point_mm", array(number("mm"), 3)},
+                         {"gripper_width_mm", number("mm")},
+                         {"held", with_description(nullable(integer()), "the id of the object in the jaws")},
+                         {"objects", array(object({{"id", integer()}, {"name", string()}, {"height_mm", number("mm")},
+                                                   {"width_mm", number("mm")}, {"place", string()},
+                                                   {"location", string()}, {"slot", integer()},
+                                                   {"position_mm", array(number("mm"), 3)}}))},
+                         {"waiting_objects", integer()},
+                         {"sensor_distance_mm", number("mm")},
+                         {"board_time_ms", integer("ms")},
+                         {"time_factor", number()},
+                         {"line", object({{"bytes_to_host", integer()}, {"bytes_from_host", integer()},
+                                          {"garbage_rate", number()}, {"drop_rate", number()}})},
+                         {"ports", array(object({{"address", string()}, {"open", boolean()}}))}}));
+}
+
+}  // namespace
+
+void add_domain_schemas(api::Router& router) {
+    add_device(router);
+    add_jobs(router);
+    add_arm(router);
+    add_poses(router);
+    add_sim(router);
+    router.add_schema("Status", object({{"link", ref("Link")},
+                                        {"device", ref("Device")},
+                                        {"joints", array(ref("Joint"), 5)},
+                                        {"gripper", ref("Gripper")},
+                                        {"pose", nullable(ref("Pose"))},
+                                        {"ir", with_description(nullable(ref("IrSample")), "the latest sample")},
+                                        {"job", with_description(nullable(ref("Job")), "the current or last job")},
+                                        {"lease", ref("LeaseState")}}));
+}
+
+}  // namespace armd::routes
