@@ -107,10 +107,23 @@ json error_schema() {
     return object({{"error", std::move(error)}});
 }
 
+// Any message of the server (a topic's or a reply) and any of the client, as one schema each.
+void add_ws_unions(json& schemas) {
+    json server = json::array();
+    json client = json::array();
+    for (const auto& [name, schema] : schemas.items()) {
+        if (!name.starts_with("ws.")) continue;
+        (name.starts_with("ws.client.") ? client : server).push_back(schema::ref(name));
+    }
+    schemas["WsMessage"] = {{"oneOf", std::move(server)}};
+    schemas["WsClientMessage"] = {{"oneOf", std::move(client)}};
+}
+
 json components(const Router& router) {
     json schemas = json::object();
     for (const auto& [name, schema] : router.schemas()) schemas[name] = schema;
     schemas["Error"] = error_schema();
+    add_ws_unions(schemas);
     return {{"securitySchemes",
              {{"apiKey", {{"type", "apiKey"}, {"in", "header"}, {"name", "X-Api-Key"}}},
               {"bearer", {{"type", "http"}, {"scheme", "bearer"}}}}},

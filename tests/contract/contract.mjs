@@ -21,7 +21,8 @@ export function contract(document) {
     if (!compiled.has(pointer)) compiled.set(pointer, ajv.compile({ $ref: `${DOCUMENT_ID}#${pointer}` }));
     return compiled.get(pointer);
   };
-  const escape = (name) => name.replaceAll('~', '~0').replaceAll('/', '~1');
+  // A JSON pointer segment inside a URI fragment: ~ and / escaped, then percent-encoded ({id}).
+  const escape = (name) => encodeURIComponent(name.replaceAll('~', '~0').replaceAll('/', '~1'));
   const routes = Object.entries(document.paths).map(([pattern, operations]) => {
     const params = (pattern.match(/\{[^}]+\}/g) ?? []).length;
     const regex = new RegExp(`^${pattern.replace(/[.*+?^$()|[\]\\]/g, '\\$&').replace(/\{[^}]+\}/g, '[^/]+')}$`);

@@ -47,7 +47,9 @@ test('every answer has a schema that compiles, and every object is typed and lis
     }
   }
   walk(document.components.schemas, 'components');
-  walk(document.paths, 'paths');
+  for (const [pattern, operations] of Object.entries(document.paths)) {
+    for (const [method, operation] of Object.entries(operations)) walk(operation.responses, `${method} ${pattern}`);
+  }
   assert.deepEqual(untyped, []);
 });
 
@@ -58,5 +60,8 @@ test('every WebSocket topic and message has its schema', () => {
   }
   for (const type of ['auth', 'subscribe', 'unsubscribe', 'jog_keepalive']) assert.ok(c.has(`ws.client.${type}`), type);
   for (const type of ['auth_ok', 'subscribed', 'unsubscribed', 'error', 'jog_keepalive']) assert.ok(c.has(`ws.reply.${type}`), type);
-  assert.deepEqual(c.check(c.schemaPointer('ws.ir'), { topic: 'ir', seq: 1, t: 1.5, data: { raw: 1 } }).length > 0, true);
+  assert.ok(c.check(c.schemaPointer('ws.ir'), { topic: 'ir', seq: 1, t: 1.5, data: { raw: 1 } }).length > 0);
+  assert.equal(document.components.schemas.WsMessage.oneOf.length, 12);
+  assert.deepEqual(c.check(c.schemaPointer('WsMessage'), { type: 'error', code: 'bad_request', message: 'x' }), []);
+  assert.deepEqual(c.check(c.schemaPointer('WsClientMessage'), { type: 'subscribe', topics: ['ir'] }), []);
 });
