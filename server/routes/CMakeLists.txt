@@ -8,6 +8,7 @@ add_library(armd_routes STATIC
     body.cpp
     connection_routes.cpp
     domain_json.cpp
+    domain_schemas.cpp
     estop_routes.cpp
     history_query.cpp
     history_routes.cpp
@@ -15,6 +16,7 @@ add_library(armd_routes STATIC
     job_routes.cpp
     jog_routes.cpp
     metrics_feed.cpp
+    mode_routes.cpp
     move_routes.cpp
     pose_routes.cpp
     routes.cpp
