@@ -34,6 +34,7 @@ struct FakeBoard {
     std::string pending;  // written bytes not yet ended by CR LF
     long replies = 0;     // "ok..." and "error:..." lines so far
     uint8_t eeprom[FW_EEPROM_BYTES];
+    uint16_t pulse[FW_CHANNELS] = {};
 
     static FakeBoard &of(void *ctx) { return *static_cast<FakeBoard *>(ctx); }
 
@@ -48,13 +49,17 @@ struct FakeBoard {
         }
     }
 
-    static void set_pulse(void *, uint8_t ch, uint16_t half_us)
+    static void set_pulse(void *ctx, uint8_t ch, uint16_t half_us)
     {
         if (ch >= FW_CHANNELS)
             fail("pulse on a channel that does not exist", std::to_string(ch));
         if (half_us != 0 && (half_us < kMinPulse || half_us > kMaxPulse))
             fail("pulse outside 500..2500 us", std::to_string(half_us / 2));
+        of(ctx).pulse[ch] = half_us;
     }
+
+    // The stop is fed from the loop below, byte by byte, so nothing is held in between.
+    static uint16_t release_held(void *ctx, uint8_t ch) { return of(ctx).pulse[ch]; }
 
     static uint8_t eeprom_read(void *ctx, uint16_t addr)
     {
@@ -102,15 +107,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, std::size_t size)
     std::vector<unsigned char> storage(fw_core_size());
     auto *core = reinterpret_cast<fw_core *>(storage.data());
     const fw_hal hal{&board, FakeBoard::write, FakeBoard::set_pulse, FakeBoard::eeprom_read,
-                     FakeBoard::eeprom_write};
+                     FakeBoard::eeprom_write, FakeBoard::release_held};
     uint32_t now = 0;
     fw_init(core, &hal, FW_RESET_POWER, now);
+    uint8_t rt_previous = 0;
 
     // Our own model of line assembly, only to know how many replies to expect.
     bool line_open = false;
     long lines = 0;
     for (std::size_t i = 0; i < size; i++) {
         const uint8_t byte = data[i];
+        if (fw_rt_estop(&rt_previous, byte))
+            fw_estop(core);
         fw_rx(core, byte, now);
         if (byte == 0x18) {
             line_open = false;

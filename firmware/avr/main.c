@@ -38,7 +38,14 @@ static void hal_eeprom_write(void *ctx, uint16_t addr, uint8_t value)
     eeprom_update_byte((uint8_t *)addr, value);
 }
 
-static const fw_hal hal = {0, hal_write, hal_set_pulse, hal_eeprom_read, hal_eeprom_write};
+static uint16_t hal_release_held(void *ctx, uint8_t ch)
+{
+    (void)ctx;
+    return servo_release(ch);
+}
+
+static const fw_hal hal = {0, hal_write, hal_set_pulse, hal_eeprom_read, hal_eeprom_write,
+                           hal_release_held};
 
 int main(void)
 {
@@ -51,6 +58,8 @@ int main(void)
     fw_init(&core, &hal, reset_cause(), clock_ms());
     for (;;) {
         wdt_reset();
+        if (uart_estop_taken())
+            fw_estop(&core);
         int16_t byte = uart_read();
         if (byte >= 0)
             fw_rx(&core, (uint8_t)byte, clock_ms());

@@ -28,6 +28,7 @@ _Static_assert(SLOT0 > LEAD, "the first compare of a frame lies inside it");
 _Static_assert(LEAD < 128u, "the spin compares 8-bit counter values");
 
 static volatile uint16_t pending[FW_CHANNELS];
+static volatile uint8_t held; /* a bit per channel */
 static uint16_t width[FW_CHANNELS];
 static uint8_t edge_index; /* 2 * channel, + 1 for the falling edge */
 static uint16_t frame_at; /* when the current frame began */
@@ -52,7 +53,29 @@ void servo_init(void)
 
 void servo_set(uint8_t ch, uint16_t half_us)
 {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { pending[ch] = half_us; }
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        if (!(held & (1u << ch)))
+            pending[ch] = half_us;
+    }
+}
+
+void servo_hold_all(void)
+{
+    for (uint8_t i = 0; i < FW_CHANNELS; i++)
+        pending[i] = width[i];
+    held = (1u << FW_CHANNELS) - 1u;
+}
+
+uint16_t servo_release(uint8_t ch)
+{
+    uint16_t w;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        held &= (uint8_t)~(1u << ch);
+        w = pending[ch];
+    }
+    return w;
 }
 
 uint8_t servo_frames_begun(void)

@@ -2,6 +2,10 @@
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
+#include <util/atomic.h>
+
+#include "../core/fw_core.h"
+#include "servo.h"
 
 #define BAUD 115200ul
 /* Power-of-two sizes so the indices wrap with a mask. TX holds a full status line. */
@@ -12,6 +16,8 @@ static volatile uint8_t rx_buf[RX_SIZE];
 static volatile uint8_t rx_head, rx_tail;
 static volatile uint8_t tx_buf[TX_SIZE];
 static volatile uint8_t tx_head, tx_tail;
+static uint8_t rx_previous; /* only the RX interrupt touches it */
+static volatile bool estop_seen;
 
 void uart_init(void)
 {
@@ -41,10 +47,27 @@ void uart_write(uint8_t byte)
     UCSR0B |= _BV(UDRIE0);
 }
 
-/* A byte that finds the ring full is dropped: the line it belonged to will fail its checks. */
+bool uart_estop_taken(void)
+{
+    bool seen;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        seen = estop_seen;
+        estop_seen = false;
+    }
+    return seen;
+}
+
+/* The stop acts here, before the ring: behind however many bytes wait there, whatever the main
+ * loop is busy with, and when the ring is full. A byte that finds the ring full is dropped: the
+ * line it belonged to will fail its checks. */
 ISR(USART_RX_vect)
 {
     uint8_t byte = UDR0;
+    if (fw_rt_estop(&rx_previous, byte)) {
+        servo_hold_all();
+        estop_seen = true;
+    }
     uint8_t next = (rx_head + 1u) & (RX_SIZE - 1u);
     if (next != rx_tail) {
         rx_buf[rx_head] = byte;

@@ -35,104 +35,104 @@ static void print_all(fw_core *c)
     print_setting(c, FW_STR("$K"), -1, c->crc_required, -1);
 }
 
-/* "=<value>" to the end of the line. 0 = ok, else the error code. */
-static uint8_t scan_value(const char *p, uint32_t *v)
+/* "=<value>" to the end of the line. */
+static fw_status scan_value(const char *p, uint32_t *v)
 {
     if (*p++ != '=')
-        return 3;
+        return FW_ERR_UNKNOWN_COMMAND;
     if (!scan_uint(&p, 65535u, v) || *p)
-        return 4;
-    return 0;
+        return FW_ERR_MALFORMED;
+    return FW_OK;
 }
 
 /* A channel number then "=": for $L and $C. */
-static uint8_t scan_channel(const char **p, uint32_t *ch)
+static fw_status scan_channel(const char **p, uint32_t *ch)
 {
     if (!scan_uint(p, 255u, ch))
-        return 4;
-    return *ch < FW_CHANNELS ? 0 : 5;
+        return FW_ERR_MALFORMED;
+    return *ch < FW_CHANNELS ? FW_OK : FW_ERR_CHANNEL;
 }
 
-static uint8_t save(fw_core *c)
+static fw_status save(fw_core *c)
 {
-    return settings_save(&c->hal, &c->set) ? 0 : 10;
+    return settings_save(&c->hal, &c->set) ? FW_OK : FW_ERR_EEPROM;
 }
 
-static uint8_t set_limits(fw_core *c, const char *p)
+static fw_status set_limits(fw_core *c, const char *p)
 {
     uint32_t ch, lo, hi;
-    uint8_t err = scan_channel(&p, &ch);
-    if (err)
+    fw_status err = scan_channel(&p, &ch);
+    if (err != FW_OK)
         return err;
     if (*p++ != '=')
-        return 3;
+        return FW_ERR_UNKNOWN_COMMAND;
     if (!scan_uint(&p, 65535u, &lo) || *p++ != ',' || !scan_uint(&p, 65535u, &hi) || *p)
-        return 4;
+        return FW_ERR_MALFORMED;
     if (lo < FW_PULSE_MIN_US || hi > FW_PULSE_MAX_US || lo >= hi)
-        return 9;
+        return FW_ERR_SETTING;
     c->set.min_us[ch] = (uint16_t)lo;
     c->set.max_us[ch] = (uint16_t)hi;
     return save(c);
 }
 
-static uint8_t set_current(fw_core *c, const char *p)
+static fw_status set_current(fw_core *c, const char *p)
 {
     uint32_t ch, ma;
-    uint8_t err = scan_channel(&p, &ch);
-    if (!err)
+    fw_status err = scan_channel(&p, &ch);
+    if (err == FW_OK)
         err = scan_value(p, &ma);
-    if (err)
+    if (err != FW_OK)
         return err;
     if (ma > 5000u)
-        return 9;
+        return FW_ERR_SETTING;
     c->set.current_ma[ch] = (uint16_t)ma;
     return save(c);
 }
 
 /* $B, $W, $R, $P, $K: one letter, one value. */
-static uint8_t set_scalar(fw_core *c, char name, const char *p, uint32_t now_ms)
+static fw_status set_scalar(fw_core *c, char name, const char *p, uint32_t now_ms)
 {
     uint32_t v;
-    uint8_t err = scan_value(p, &v);
-    if (err)
+    fw_status err = scan_value(p, &v);
+    if (err != FW_OK)
         return err;
     switch (name) {
     case 'B':
         if (v > 20000u)
-            return 9;
+            return FW_ERR_SETTING;
         c->set.budget_ma = (uint16_t)v;
         return save(c);
     case 'W':
         if ((v != 0 && v < 100u) || v > 60000u)
-            return 9;
+            return FW_ERR_SETTING;
         c->set.watchdog_ms = (uint16_t)v;
         return save(c);
     case 'R':
         if ((v != 0 && v < 20u) || v > 60000u)
-            return 9;
+            return FW_ERR_SETTING;
         c->report_ms = (uint16_t)v;
         c->last_report_ms = now_ms;
-        return 0;
+        return FW_OK;
     case 'P':
     case 'K':
         if (v > 1u)
-            return 9;
+            return FW_ERR_SETTING;
         *(name == 'P' ? &c->push_ir : &c->crc_required) = (uint8_t)v;
-        return 0;
+        return FW_OK;
     default:
-        return 3;
+        return FW_ERR_UNKNOWN_COMMAND;
     }
 }
 
-uint8_t dollar_execute(fw_core *c, const char *text, uint32_t now_ms)
+fw_status dollar_execute(fw_core *c, const char *text, uint32_t now_ms)
 {
     if (!strcmp(text, "$")) {
         print_all(c);
-        return 0;
+        return FW_OK;
     }
     if (!strcmp(text, "X")) {
         c->lock = FW_IDLE;
-        return 0;
+        return FW_OK;
     }
     if (!strcmp(text, "RST")) {
         settings_defaults(&c->set);
@@ -140,11 +140,11 @@ uint8_t dollar_execute(fw_core *c, const char *text, uint32_t now_ms)
     }
     if (!strcmp(text, "I")) {
         report_banner(c);
-        return 0;
+        return FW_OK;
     }
     if (*text == 'L')
         return set_limits(c, text + 1);
     if (*text == 'C')
         return set_current(c, text + 1);
-    return *text ? set_scalar(c, *text, text + 1, now_ms) : 3;
+    return *text ? set_scalar(c, *text, text + 1, now_ms) : FW_ERR_UNKNOWN_COMMAND;
 }

@@ -3,8 +3,9 @@
 #define FW_DOLLAR_H
 
 #include "fw_state.h"
+#include "fw_status.h"
 
-/* text points just past the '$'. Returns 0 or the protocol error code. */
-uint8_t dollar_execute(fw_core *c, const char *text, uint32_t now_ms);
+/* text points just past the '$'. */
+fw_status dollar_execute(fw_core *c, const char *text, uint32_t now_ms);
 
 #endif

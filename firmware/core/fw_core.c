@@ -37,37 +37,39 @@ static void clear_line(fw_core *c)
 static void end_line(fw_core *c, uint32_t now_ms)
 {
     if (c->overflow)
-        report_error(c, 2, FW_NO_SEQ);
+        report_error(c, FW_ERR_LINE_TOO_LONG, FW_NO_SEQ);
     else if (c->bad_char)
-        report_error(c, 4, FW_NO_SEQ);
+        report_error(c, FW_ERR_MALFORMED, FW_NO_SEQ);
     else if (c->len)
         line_execute(c, now_ms);
     clear_line(c);
 }
 
-static void emergency_stop(fw_core *c)
+bool fw_rt_estop(uint8_t *previous, uint8_t byte)
 {
-    motion_hold_all(c);
-    c->lock = FW_ESTOP;
-    report_alarm(c, FW_ESTOP);
+    const bool stop = byte == RT_ESTOP && *previous == RT_ESTOP;
+    /* A third '!' starts a new pair. */
+    *previous = stop ? 0 : byte;
+    return stop;
+}
+
+void fw_estop(fw_core *core)
+{
+    for (uint8_t i = 0; i < FW_CHANNELS; i++)
+        motion_held_at(core, i, core->hal.release_held(core->hal.ctx, i));
+    core->lock = FW_ESTOP;
+    report_alarm(core, FW_ESTOP);
 }
 
 void fw_rx(fw_core *core, uint8_t byte, uint32_t now_ms)
 {
-    const uint8_t second_estop = core->estop_half && byte == RT_ESTOP;
     core->last_rx_ms = now_ms;
-    core->estop_half = 0;
     switch (byte) {
     case RT_ESTOP:
-        /* Two in a row: one byte damaged on the line into a '!' must not stop the arm. A lone
-           one inside a line spoils it (error:4), so that line is refused and sent again. */
-        if (second_estop) {
-            emergency_stop(core);
-        } else {
-            core->estop_half = 1;
-            if (core->len)
-                core->bad_char = 1;
-        }
+        /* A line with a '!' in it was cut by a stop or damaged on the way: it is refused
+           (error:4), and sent again. */
+        if (core->len)
+            core->bad_char = 1;
         return;
     case RT_STATUS:
         report_status(core, now_ms);

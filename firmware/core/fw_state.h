@@ -37,7 +37,6 @@ struct fw_core {
     uint8_t len;
     uint8_t overflow;       /* the line passed FW_LINE_MAX: discard it whole */
     uint8_t bad_char;       /* a byte outside 0x20..0x7E arrived in the line */
-    uint8_t estop_half;     /* the byte before was a '!': the next one stops */
     uint8_t crc_required;   /* $K */
     uint8_t push_ir;        /* $P */
     uint16_t report_ms;     /* $R */

@@ -1,91 +1,93 @@
 #include "group.h"
 
+#include <stdbool.h>
+
 #include "motion.h"
 #include "scan.h"
 
 typedef struct {
     uint8_t n;
-    uint8_t bad_channel;
+    bool bad_channel;
     uint8_t ch[FW_CHANNELS];
     uint16_t pulse_us[FW_CHANNELS];
     uint16_t speed[FW_CHANNELS]; /* µs per second; 0 = none */
     uint32_t time_ms;
 } group;
 
-static uint8_t named(const group *g, uint32_t ch)
+static bool named(const group *g, uint32_t ch)
 {
     for (uint8_t i = 0; i < g->n; i++)
         if (g->ch[i] == ch)
-            return 1;
-    return 0;
+            return true;
+    return false;
 }
 
-/* One "#<ch>P<µs>[S<µs/s>]"; p points at '#'. */
-static uint8_t parse_channel(group *g, const char **p)
+/* One "#<ch>P<µs>[S<µs/s>]"; p points at '#'. False if it is malformed. */
+static bool parse_channel(group *g, const char **p)
 {
     uint32_t ch, pulse, speed = 0;
     (*p)++;
     if (!scan_uint(p, 65535u, &ch))
-        return 0;
+        return false;
     scan_spaces(p);
     if (**p != 'P')
-        return 0;
+        return false;
     (*p)++;
     if (!scan_uint(p, 65535u, &pulse))
-        return 0;
+        return false;
     scan_spaces(p);
     if (**p == 'S') {
         (*p)++;
         if (!scan_uint(p, 65535u, &speed) || speed == 0)
-            return 0;
+            return false;
     }
     if (ch >= FW_CHANNELS) {
-        g->bad_channel = 1;
-        return 1;
+        g->bad_channel = true;
+        return true;
     }
     if (named(g, ch))
-        return 0;
+        return false;
     g->ch[g->n] = (uint8_t)ch;
     g->pulse_us[g->n] = (uint16_t)pulse;
     g->speed[g->n] = (uint16_t)speed;
     g->n++;
-    return 1;
+    return true;
 }
 
-static uint8_t parse(group *g, const char *p)
+static bool parse(group *g, const char *p)
 {
     for (;;) {
         scan_spaces(&p);
         if (*p != '#')
             break;
         if (!parse_channel(g, &p))
-            return 0;
+            return false;
     }
     if (*p == 'T') {
         p++;
         if (!scan_uint(&p, 65535u, &g->time_ms))
-            return 0;
+            return false;
         scan_spaces(&p);
     }
     return *p == '\0' && (g->n > 0 || g->bad_channel);
 }
 
-static uint8_t check_locked_and_limits(const fw_core *c, const group *g)
+static fw_status check_locked_and_limits(const fw_core *c, const group *g)
 {
     for (uint8_t i = 0; i < g->n; i++) {
         uint16_t p = g->pulse_us[i];
         if (p == 0)
             continue;
         if (c->lock != FW_IDLE)
-            return 8;
+            return FW_ERR_LOCKED;
         if (p < c->set.min_us[g->ch[i]] || p > c->set.max_us[g->ch[i]])
-            return 6;
+            return FW_ERR_LIMITS;
     }
-    return 0;
+    return FW_OK;
 }
 
 /* Whether a channel will be moving once the group is applied. */
-static uint8_t moving_after(const fw_core *c, const group *g, uint8_t ch)
+static bool moving_after(const fw_core *c, const group *g, uint8_t ch)
 {
     for (uint8_t i = 0; i < g->n; i++)
         if (g->ch[i] == ch)
@@ -93,7 +95,7 @@ static uint8_t moving_after(const fw_core *c, const group *g, uint8_t ch)
     return motion_moving(c, ch);
 }
 
-static uint8_t within_budget(const fw_core *c, const group *g)
+static bool within_budget(const fw_core *c, const group *g)
 {
     uint32_t total = 0;
     for (uint8_t ch = 0; ch < FW_CHANNELS; ch++)
@@ -120,18 +122,18 @@ static uint32_t duration_ms(const fw_core *c, const group *g)
     return ms;
 }
 
-uint8_t group_execute(fw_core *c, const char *text)
+fw_status group_execute(fw_core *c, const char *text)
 {
     group g = {0};
     if (!parse(&g, text))
-        return 4;
+        return FW_ERR_MALFORMED;
     if (g.bad_channel)
-        return 5;
-    uint8_t err = check_locked_and_limits(c, &g);
-    if (err)
+        return FW_ERR_CHANNEL;
+    fw_status err = check_locked_and_limits(c, &g);
+    if (err != FW_OK)
         return err;
     if (!within_budget(c, &g))
-        return 7;
+        return FW_ERR_BUDGET;
     uint32_t steps = (duration_ms(c, &g) + FW_FRAME_MS - 1u) / FW_FRAME_MS;
     if (steps == 0)
         steps = 1;
@@ -141,5 +143,5 @@ uint8_t group_execute(fw_core *c, const char *text)
         else
             motion_start(c, g.ch[i], (uint16_t)(2u * g.pulse_us[i]), steps);
     }
-    return 0;
+    return FW_OK;
 }

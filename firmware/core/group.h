@@ -4,9 +4,9 @@
 #define FW_GROUP_H
 
 #include "fw_state.h"
+#include "fw_status.h"
 
-/* Executes the group in text (just after nothing: text starts at the first '#').
- * Returns 0 or the protocol error code. */
-uint8_t group_execute(fw_core *c, const char *text);
+/* Executes the group in text (text starts at the first '#'). */
+fw_status group_execute(fw_core *c, const char *text);
 
 #endif

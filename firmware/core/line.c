@@ -1,5 +1,6 @@
 #include "line.h"
 
+#include <stdbool.h>
 #include <string.h>
 
 #include "crc16.h"
@@ -21,43 +22,43 @@ static int8_t hex_value(char ch)
     return -1;
 }
 
-/* Strips a "*XXXX" suffix after checking it; 1 if the line may run. */
-static uint8_t checksum_ok(fw_core *c)
+/* Strips a "*XXXX" suffix after checking it; true if the line may run. */
+static bool checksum_ok(fw_core *c)
 {
     char *star = memchr(c->line, '*', c->len);
     if (!star)
         return !c->crc_required;
     uint16_t body = (uint16_t)(star - c->line);
     if (c->len != body + 5u)
-        return 0;
+        return false;
     uint16_t given = 0;
     for (uint8_t i = 1; i <= 4; i++) {
         int8_t v = hex_value(star[i]);
         if (v < 0)
-            return 0;
+            return false;
         given = (uint16_t)(given << 4 | (uint16_t)v);
     }
     *star = '\0';
     return given == crc16((const uint8_t *)c->line, body);
 }
 
-/* "N<seq> " prefix: advances *p and stores seq; 0 if the prefix is malformed. */
-static uint8_t sequence(const char **p, uint32_t *seq)
+/* "N<seq> " prefix: advances *p and stores seq; false if the prefix is malformed. */
+static bool sequence(const char **p, uint32_t *seq)
 {
     *seq = FW_NO_SEQ;
     if (**p != 'N')
-        return 1;
+        return true;
     (*p)++;
     const char *start = *p;
     if (!scan_uint(p, 65535u, seq) || *p - start > 5 || **p != ' ') {
         *seq = FW_NO_SEQ;
-        return 0;
+        return false;
     }
     (*p)++;
-    return 1;
+    return true;
 }
 
-static uint8_t command(fw_core *c, const char *p, uint32_t now_ms)
+static fw_status command(fw_core *c, const char *p, uint32_t now_ms)
 {
     if (*p == '#')
         return group_execute(c, p);
@@ -65,35 +66,35 @@ static uint8_t command(fw_core *c, const char *p, uint32_t now_ms)
         return dollar_execute(c, p + 1, now_ms);
     if (!strcmp(p, "H")) {
         motion_hold_all(c);
-        return 0;
+        return FW_OK;
     }
     if (!strcmp(p, "Q")) {
         out_line(c, motion_any_moving(c) ? FW_STR("+") : FW_STR("."));
-        return 0;
+        return FW_OK;
     }
     if (!strcmp(p, "VER")) {
         out_line(c, FW_STR("ARMFW " FW_VERSION));
-        return 0;
+        return FW_OK;
     }
-    return 3;
+    return FW_ERR_UNKNOWN_COMMAND;
 }
 
 void line_execute(fw_core *c, uint32_t now_ms)
 {
     c->line[c->len] = '\0';
     if (!checksum_ok(c)) {
-        report_error(c, 1, FW_NO_SEQ);
+        report_error(c, FW_ERR_CHECKSUM, FW_NO_SEQ);
         return;
     }
     const char *p = c->line;
     uint32_t seq;
     if (!sequence(&p, &seq)) {
-        report_error(c, 4, FW_NO_SEQ);
+        report_error(c, FW_ERR_MALFORMED, FW_NO_SEQ);
         return;
     }
-    uint8_t err = command(c, p, now_ms);
-    if (err)
-        report_error(c, err, seq);
+    fw_status status = command(c, p, now_ms);
+    if (status != FW_OK)
+        report_error(c, status, seq);
     else
         report_ok(c, seq);
 }

@@ -8,17 +8,17 @@ static void output(fw_core *c, uint8_t ch, uint16_t pulse)
     c->hal.set_pulse(c->hal.ctx, ch, pulse);
 }
 
-uint8_t motion_moving(const fw_core *c, uint8_t ch)
+bool motion_moving(const fw_core *c, uint8_t ch)
 {
     return c->ch[ch].steps != 0;
 }
 
-uint8_t motion_any_moving(const fw_core *c)
+bool motion_any_moving(const fw_core *c)
 {
     for (uint8_t i = 0; i < FW_CHANNELS; i++)
         if (motion_moving(c, i))
-            return 1;
-    return 0;
+            return true;
+    return false;
 }
 
 void motion_start(fw_core *c, uint8_t ch, uint16_t target, uint32_t steps)
@@ -49,6 +49,12 @@ void motion_hold_all(fw_core *c)
 {
     for (uint8_t i = 0; i < FW_CHANNELS; i++)
         c->ch[i].steps = 0;
+}
+
+void motion_held_at(fw_core *c, uint8_t ch, uint16_t pulse)
+{
+    c->ch[ch].steps = 0;
+    c->ch[ch].pulse = pulse;
 }
 
 static void advance(fw_core *c, uint8_t ch)

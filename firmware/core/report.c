@@ -3,13 +3,19 @@
 #include "motion.h"
 #include "out.h"
 
+#define SPELL_(x) #x
+#define SPELL(x) SPELL_(x)
+
 /* In fw_reset_cause order. */
 static const FW_ROM char reset_names[] = "power\0external\0brownout\0watchdog\0unknown";
 
-/* Indexed by error code - 1; docs/protocol.md has the table. */
-static const FW_ROM char error_texts[] = "bad checksum\0line too long\0unknown command\0"
-                                         "bad number\0bad channel\0outside limits\0"
-                                         "over budget\0locked\0bad setting\0eeprom failed";
+/* Indexed by fw_status: the list's order is the codes' order, which the asserts hold. */
+#define STATUS_TEXT(name, code, text) text "\0"
+static const FW_ROM char status_texts[] = FW_STATUS_LIST(STATUS_TEXT);
+#define STATUS_AT(name, code, text) name##_AT,
+enum { FW_STATUS_LIST(STATUS_AT) };
+#define STATUS_IN_ORDER(name, code, text) _Static_assert((int)name == (int)name##_AT, #name " in code order");
+FW_STATUS_LIST(STATUS_IN_ORDER)
 
 void report_banner(fw_core *c)
 {
@@ -65,7 +71,8 @@ void report_ir(fw_core *c)
 
 void report_alarm(fw_core *c, fw_lock lock)
 {
-    out_line(c, lock == FW_ESTOP ? FW_STR("ALARM:1 emergency stop") : FW_STR("ALARM:2 host watchdog"));
+    out_line(c, lock == FW_ESTOP ? FW_STR("ALARM:" SPELL(FW_ALARM_ESTOP) " emergency stop")
+                                 : FW_STR("ALARM:" SPELL(FW_ALARM_HOST_WATCHDOG) " host watchdog"));
 }
 
 static void seq_suffix(fw_core *c, uint32_t seq)
@@ -84,13 +91,13 @@ void report_ok(fw_core *c, uint32_t seq)
     out_end(c);
 }
 
-void report_error(fw_core *c, uint8_t code, uint32_t seq)
+void report_error(fw_core *c, fw_status status, uint32_t seq)
 {
     out_begin(c);
     out_str(c, FW_STR("error:"));
-    out_u32(c, code);
+    out_u32(c, (uint32_t)status);
     seq_suffix(c, seq);
     out_char(c, ' ');
-    out_nth(c, error_texts, (uint8_t)(code - 1u));
+    out_nth(c, status_texts, (uint8_t)status);
     out_end(c);
 }

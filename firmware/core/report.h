@@ -3,6 +3,7 @@
 #define FW_REPORT_H
 
 #include "fw_state.h"
+#include "fw_status.h"
 
 #define FW_VERSION "1.0.0"
 #define FW_PROTOCOL 1
@@ -15,6 +16,6 @@ void report_status(fw_core *c, uint32_t now_ms);
 void report_ir(fw_core *c);
 void report_alarm(fw_core *c, fw_lock lock);
 void report_ok(fw_core *c, uint32_t seq);
-void report_error(fw_core *c, uint8_t code, uint32_t seq);
+void report_error(fw_core *c, fw_status status, uint32_t seq);
 
 #endif

@@ -25,15 +25,15 @@ void settings_defaults(fw_settings *s)
     s->watchdog_ms = 1000;
 }
 
-uint8_t settings_valid(const fw_settings *s)
+bool settings_valid(const fw_settings *s)
 {
     for (uint8_t i = 0; i < FW_CHANNELS; i++) {
         if (s->min_us[i] < FW_PULSE_MIN_US || s->max_us[i] > FW_PULSE_MAX_US ||
             s->min_us[i] >= s->max_us[i] || s->current_ma[i] > 5000u)
-            return 0;
+            return false;
     }
     if (s->budget_ma > 20000u)
-        return 0;
+        return false;
     return s->watchdog_ms == 0 || (s->watchdog_ms >= 100u && s->watchdog_ms <= 60000u);
 }
 
@@ -64,32 +64,32 @@ static void encode(const fw_settings *s, uint8_t rec[RECORD_BYTES])
     rec[RECORD_BYTES - 1] = (uint8_t)(crc >> 8);
 }
 
-static uint8_t decode(const uint8_t rec[RECORD_BYTES], fw_settings *s)
+static bool decode(const uint8_t rec[RECORD_BYTES], fw_settings *s)
 {
     uint16_t crc = (uint16_t)(rec[RECORD_BYTES - 2] | (rec[RECORD_BYTES - 1] << 8));
     if (rec[0] != RECORD_MAGIC || rec[1] != RECORD_VERSION || crc != crc16(rec, RECORD_BYTES - 2))
-        return 0;
+        return false;
     for (uint8_t i = 0; i < RECORD_WORDS; i++)
         *word_at(s, i) = (uint16_t)(rec[2 + 2 * i] | (rec[3 + 2 * i] << 8));
     return settings_valid(s);
 }
 
-uint8_t settings_load(const fw_hal *hal, fw_settings *s)
+bool settings_load(const fw_hal *hal, fw_settings *s)
 {
     uint8_t rec[RECORD_BYTES];
     for (uint8_t i = 0; i < RECORD_BYTES; i++)
         rec[i] = hal->eeprom_read(hal->ctx, i);
     if (decode(rec, s))
-        return 1;
+        return true;
     settings_defaults(s);
-    return 0;
+    return false;
 }
 
-uint8_t settings_save(const fw_hal *hal, const fw_settings *s)
+bool settings_save(const fw_hal *hal, const fw_settings *s)
 {
     uint8_t rec[RECORD_BYTES];
     encode(s, rec);
-    uint8_t same = 1;
+    bool same = true;
     for (uint8_t i = 0; i < RECORD_BYTES; i++) {
         hal->eeprom_write(hal->ctx, i, rec[i]);
         same &= hal->eeprom_read(hal->ctx, i) == rec[i];

@@ -3,16 +3,18 @@
 #ifndef FW_SETTINGS_H
 #define FW_SETTINGS_H
 
+#include <stdbool.h>
+
 #include "fw_state.h"
 
 #define FW_PULSE_MIN_US 500u
 #define FW_PULSE_MAX_US 2500u
 
 void settings_defaults(fw_settings *s);
-uint8_t settings_valid(const fw_settings *s);
-/* 1 if the record was valid; otherwise s holds the defaults. */
-uint8_t settings_load(const fw_hal *hal, fw_settings *s);
-/* 1 if the record reads back as written. */
-uint8_t settings_save(const fw_hal *hal, const fw_settings *s);
+bool settings_valid(const fw_settings *s);
+/* Whether the record was valid; otherwise s holds the defaults. */
+bool settings_load(const fw_hal *hal, fw_settings *s);
+/* Whether the record reads back as written. */
+bool settings_save(const fw_hal *hal, const fw_settings *s);
 
 #endif

@@ -1,31 +1,53 @@
 #include "device/command_error.hpp"
 
+#include <algorithm>
 #include <array>
-#include <string_view>
 
 namespace armd::device::errors {
 namespace {
 
-// Indexed by the firmware's code, 1..10.
-constexpr std::array<std::string_view, 11> code_names = {
-    "firmware_error",      "bad_checksum",        "line_too_long",       "unknown_command",
-    "malformed",           "channel_out_of_range", "pulse_out_of_limits", "over_current_budget",
-    "locked",              "invalid_setting",     "eeprom_write_failed"};
+// One row per error status of firmware/core/fw_status.h, by name.
+constexpr std::array<FirmwareErrorKind, FW_STATUS_COUNT - 1> kinds = {{
+    {FW_ERR_CHECKSUM, "bad_checksum", "", true},
+    {FW_ERR_LINE_TOO_LONG, "line_too_long", "", true},
+    {FW_ERR_UNKNOWN_COMMAND, "unknown_command", "", false},
+    {FW_ERR_MALFORMED, "malformed", "", true},
+    {FW_ERR_CHANNEL, "channel_out_of_range", "channel", false},
+    {FW_ERR_LIMITS, "pulse_out_of_limits", "pulse_us", false},
+    {FW_ERR_BUDGET, "over_current_budget", "", false},
+    {FW_ERR_LOCKED, "locked", "", false},
+    {FW_ERR_SETTING, "invalid_setting", "value", false},
+    {FW_ERR_EEPROM, "eeprom_write_failed", "", false},
+}};
+
+constexpr bool every_status_once() {
+    for (int status = FW_OK + 1; status < FW_STATUS_COUNT; ++status) {
+        if (std::count_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.status == status; }) != 1)
+            return false;
+    }
+    return true;
+}
+static_assert(every_status_once(), "every firmware error status has exactly one row");
+
+// A code this host does not know (a newer firmware); its status is not one of the enum's.
+constexpr FirmwareErrorKind unknown_kind{FW_STATUS_COUNT, "firmware_error", "", false};
 
 }  // namespace
 
-Error firmware_error(int code, const std::string& text) {
-    const bool known = code > 0 && code < static_cast<int>(code_names.size());
-    const auto name = code_names[known ? static_cast<std::size_t>(code) : 0];
-    return make_error(std::string(name), "error:" + std::to_string(code) + " " + text);
+const FirmwareErrorKind& firmware_error_kind(int code) {
+    const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.status == code; });
+    return it == kinds.end() ? unknown_kind : *it;
 }
 
-std::optional<int> firmware_code(const Error& error) {
+Error firmware_error(int code, const std::string& text) {
+    return make_error(std::string(firmware_error_kind(code).code), "error:" + std::to_string(code) + " " + text);
+}
+
+std::optional<fw_status> firmware_code(const Error& error) {
     if (!error.message.starts_with("error:")) return std::nullopt;
-    for (std::size_t code = 0; code < code_names.size(); ++code) {
-        if (error.code == code_names[code]) return std::stoi(error.message.substr(6));
-    }
-    return std::nullopt;
+    const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.code == error.code; });
+    if (it == kinds.end()) return std::nullopt;
+    return it->status;
 }
 
 }  // namespace armd::device::errors

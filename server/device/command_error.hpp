@@ -2,8 +2,10 @@
 // How a command can fail, as armd::Error codes callers can switch on.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "common/result.hpp"
+#include "fw_status.h"
 
 namespace armd::device::errors {
 
@@ -12,9 +14,18 @@ inline constexpr const char* link_down = "link_down";      // not connected, or 
 inline constexpr const char* board_reset = "board_reset";  // the board restarted under the command
 inline constexpr const char* invalid_argument = "invalid_argument";  // refused before the wire
 
-// error:<code> from the firmware: "pulse_out_of_limits" for 6 and so on (docs/protocol.md).
+// What the host makes of one firmware status (docs/protocol.md).
+struct FirmwareErrorKind {
+    fw_status status;
+    std::string_view code;   // the stable API error code, "pulse_out_of_limits" for FW_ERR_LIMITS
+    std::string_view field;  // the command's field at fault, empty if none is
+    bool garbled;            // the host never sends such a line: the wire changed it, send it again
+};
+
+// The kind of an error:<code> reply; codes the table does not know come out as "firmware_error".
+const FirmwareErrorKind& firmware_error_kind(int code);
 Error firmware_error(int code, const std::string& text);
-// The firmware's numeric code behind an Error made by firmware_error, if it is one.
-std::optional<int> firmware_code(const Error& error);
+// The firmware's status behind an Error made by firmware_error, if it is one.
+std::optional<fw_status> firmware_code(const Error& error);
 
 }  // namespace armd::device::errors

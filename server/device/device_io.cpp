@@ -7,15 +7,6 @@ namespace armd::device {
 
 namespace asio = boost::asio;
 
-namespace {
-
-// The host only ever sends well-formed lines, so a checksum, length or malformed-number refusal
-// (docs/protocol.md) means the line was damaged on the way: a garbled byte, or a lost terminator
-// that ran two lines together.
-bool line_was_garbled(const ReplyLine& reply) { return reply.code == 1 || reply.code == 2 || reply.code == 4; }
-
-}  // namespace
-
 void DeviceCore::start_read(const std::shared_ptr<Session>& session) {
     session->stream->async_read_some(asio::buffer(session->read_buffer),
                                      [self = shared_from_this(), session](auto ec, std::size_t n) {
@@ -103,7 +94,8 @@ void DeviceCore::on_reply(const ReplyLine& reply) {
         return;
     }
     ++state_.counters.firmware_errors;
-    if (line_was_garbled(reply) && resend_in_flight()) return;
+    // A garbled byte, or a lost terminator that ran two lines together.
+    if (errors::firmware_error_kind(reply.code).garbled && resend_in_flight()) return;
     finish_in_flight(errors::firmware_error(reply.code, reply.text));
     changed(EventKind::counters, "firmware_error");
 }
@@ -146,7 +138,7 @@ void DeviceCore::on_ir(const IrLine& ir) {
 }
 
 void DeviceCore::on_alarm(const AlarmLine& alarm) {
-    state_.firmware = alarm.code == 1 ? FirmwareState::estop : FirmwareState::alarm;
+    state_.firmware = alarm.code == FW_ALARM_ESTOP ? FirmwareState::estop : FirmwareState::alarm;
     state_.last_alarm = alarm;
     changed(EventKind::alarm, "ALARM:" + std::to_string(alarm.code) + " " + alarm.text);
 }

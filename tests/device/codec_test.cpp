@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "device/command_error.hpp"
 #include "device/crc16.hpp"
 #include "device/device_messages.hpp"
@@ -79,8 +81,31 @@ TEST(Messages, ParsesIrAndAlarmsAndKeepsTheRestAsText) {
 TEST(CommandError, NamesFirmwareCodesAndReadsThemBack) {
     const auto e = errors::firmware_error(6, "pulse outside limits");
     EXPECT_EQ(e.code, "pulse_out_of_limits");
-    EXPECT_EQ(errors::firmware_code(e), 6);
+    EXPECT_EQ(e.message, "error:6 pulse outside limits");
+    EXPECT_EQ(errors::firmware_code(e), FW_ERR_LIMITS);
     EXPECT_FALSE(errors::firmware_code(make_error(errors::timeout, "no reply")));
+}
+
+TEST(CommandError, EveryFirmwareStatusHasItsOwnCodeAndTheFieldsAtFaultAreNamed) {
+    std::set<std::string_view> codes;
+    for (int status = FW_OK + 1; status < FW_STATUS_COUNT; ++status) {
+        const auto& kind = errors::firmware_error_kind(status);
+        EXPECT_EQ(kind.status, status);
+        EXPECT_TRUE(codes.insert(kind.code).second) << kind.code;
+        EXPECT_EQ(errors::firmware_code(errors::firmware_error(status, "")), kind.status);
+    }
+    EXPECT_EQ(errors::firmware_error_kind(FW_ERR_CHANNEL).field, "channel");
+    EXPECT_EQ(errors::firmware_error_kind(FW_ERR_LIMITS).field, "pulse_us");
+    EXPECT_EQ(errors::firmware_error_kind(FW_ERR_BUDGET).field, "");
+    EXPECT_EQ(errors::firmware_error(99, "new").code, "firmware_error") << std::string_view("a newer firmware's code");
+    EXPECT_FALSE(errors::firmware_code(errors::firmware_error(99, "new")));
+}
+
+TEST(CommandError, OnlyLinesTheWireDamagedAreSentAgain) {
+    for (int status = FW_OK + 1; status < FW_STATUS_COUNT; ++status) {
+        const bool damaged = status == FW_ERR_CHECKSUM || status == FW_ERR_LINE_TOO_LONG || status == FW_ERR_MALFORMED;
+        EXPECT_EQ(errors::firmware_error_kind(status).garbled, damaged) << status;
+    }
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(AvrLink, HandshakeMoveAndFirmwareErrors) {
         EXPECT_NEAR(truth["servos"][0]["commanded_us"].get<double>(), 1600, 8.0) << std::string_view("pulse width decoded from pin D2");
         const auto error = co_await rig.device.send("#9P1500");
         CO_ASSERT_TRUE(!(error.ok()));
-        EXPECT_EQ(errors::firmware_code(error.error()), 5) << error.error().code << ": " << error.error().message;
+        EXPECT_EQ(errors::firmware_code(error.error()), FW_ERR_CHANNEL) << error.error().code << ": " << error.error().message;
     });
 }
 

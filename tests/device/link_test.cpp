@@ -64,10 +64,10 @@ TEST(Link, FirmwareErrorsAreTypedResults) {
         const auto channel = co_await rig.device.send("#9P1500");
         CO_ASSERT_TRUE(!(channel.ok()));
         EXPECT_EQ(channel.error().code, std::string("channel_out_of_range"));
-        EXPECT_EQ(errors::firmware_code(channel.error()), 5);
+        EXPECT_EQ(errors::firmware_code(channel.error()), FW_ERR_CHANNEL);
         const auto unknown = co_await rig.device.send("BOGUS");
         CO_ASSERT_TRUE(!(unknown.ok()));
-        EXPECT_EQ(errors::firmware_code(unknown.error()), 3);
+        EXPECT_EQ(errors::firmware_code(unknown.error()), FW_ERR_UNKNOWN_COMMAND);
         EXPECT_EQ(rig.device.state().counters.firmware_errors, 2u);
         const auto refused = co_await rig.device.move(group(1, 2450), 0ms);
         CO_ASSERT_TRUE(!(refused.ok()));
@@ -267,7 +267,7 @@ TEST(Link, EmergencyStopLocksUntilCleared) {
         EXPECT_EQ(rig.device.state().firmware, FirmwareState::estop);
         const auto locked = co_await rig.device.move(group(2, 1600), 0ms);
         CO_ASSERT_TRUE(!(locked.ok()));
-        EXPECT_EQ(errors::firmware_code(locked.error()), 8);
+        EXPECT_EQ(errors::firmware_code(locked.error()), FW_ERR_LOCKED);
         CO_ASSERT_TRUE((co_await rig.device.clear_alarm()).ok());
         EXPECT_TRUE((co_await rig.device.move(group(2, 1600), 0ms)).ok());
     });

@@ -1,5 +1,7 @@
 // A fake board for the portable core: captures output lines (checking every line's CRC),
-// pulses, and a 64-byte EEPROM that outlives re-initialisation.
+// pulses, and a 64-byte EEPROM that outlives re-initialisation. Like the AVR's receive
+// interrupt, it looks at every byte with fw_rt_estop before the core's fw_rx does, holds its
+// outputs at a stop and hands them over in fw_estop.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern "C" {
@@ -20,6 +23,9 @@ struct FakeBoard {
     std::string rx;  // bytes the core wrote, not yet split into lines
     std::array<uint16_t, FW_CHANNELS> pulse{};  // half-µs, as last set
     int set_pulse_calls = 0;
+    bool held = false;        // from the stop's second '!' until fw_estop takes the channels
+    bool estop_due = false;   // the interrupt saw "!!"; the main loop has not called fw_estop
+    uint8_t rt_previous = 0;  // the interrupt's byte before
     std::array<uint8_t, FW_EEPROM_BYTES> eeprom;
     bool eeprom_broken = false;
     std::unique_ptr<void, decltype(&std::free)> storage{std::malloc(fw_core_size()), &std::free};
@@ -31,15 +37,37 @@ struct FakeBoard {
 
     void init(fw_reset_cause cause = FW_RESET_POWER)
     {
-        fw_hal hal{this, write, set_pulse, eeprom_read, eeprom_write};
+        fw_hal hal{this, write, set_pulse, eeprom_read, eeprom_write, release_held};
         fw_init(core(), &hal, cause, now);
     }
 
-    // Sends bytes as they are; returns the complete lines the core wrote meanwhile.
+    // Sends bytes as they are, each through the interrupt and then the main loop; returns the
+    // complete lines the core wrote meanwhile.
     std::vector<std::string> bytes(const std::string &data)
     {
-        for (char ch : data)
+        for (char ch : data) {
+            interrupt(ch);
+            if (std::exchange(estop_due, false))
+                fw_estop(core());
             fw_rx(core(), static_cast<uint8_t>(ch), now);
+        }
+        return take();
+    }
+
+    // Only the receive interrupt's part, as when the main loop is busy.
+    void interrupt(char ch)
+    {
+        if (fw_rt_estop(&rt_previous, static_cast<uint8_t>(ch))) {
+            held = true;
+            estop_due = true;
+        }
+    }
+
+    // The main loop's part, later.
+    std::vector<std::string> main_loop_estop()
+    {
+        if (std::exchange(estop_due, false))
+            fw_estop(core());
         return take();
     }
 
@@ -102,8 +130,15 @@ struct FakeBoard {
     {
         auto *b = static_cast<FakeBoard *>(ctx);
         EXPECT_LT(ch, FW_CHANNELS);
-        b->pulse.at(ch) = half_us;
+        if (!b->held)
+            b->pulse.at(ch) = half_us;
         b->set_pulse_calls++;
+    }
+    static uint16_t release_held(void *ctx, uint8_t ch)
+    {
+        auto *b = static_cast<FakeBoard *>(ctx);
+        b->held = false;
+        return b->pulse.at(ch);
     }
     static uint8_t eeprom_read(void *ctx, uint16_t addr)
     {

@@ -212,6 +212,50 @@ TEST_F(Core, EstopStopsEverythingUntilCleared)
     EXPECT_EQ(b.reply("#0P1500"), "ok");
 }
 
+// The receive interrupt stops the outputs while the main loop is still busy (frames keep
+// advancing the ramp in the core); fw_estop then takes over where the board held them.
+TEST_F(Core, EstopHoldsThePulsesFromTheInterruptOnAndTheCoreTakesThemOver)
+{
+    b.reply("#0P1000#1P1000");
+    b.frames(1);
+    b.reply("#0P2000#1P1500T1000");
+    b.frames(5);
+    const auto at = b.pulse;
+    b.interrupt('!');
+    b.interrupt('!');
+    EXPECT_TRUE(b.frames(10).empty());
+    EXPECT_EQ(b.pulse, at) << "held while the core's ramps still ran";
+    auto out = b.main_loop_estop();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0], "ALARM:1 emergency stop");
+    EXPECT_FALSE(b.held);
+    EXPECT_EQ(status_field("P"), std::to_string(at[0] / 2) + "," + std::to_string(at[1] / 2) + ",0,0,0,0");
+    EXPECT_EQ(status_field("M"), "000000");
+    b.frames(5);
+    EXPECT_EQ(b.pulse, at);
+    EXPECT_EQ(b.reply("$X"), "ok");
+    EXPECT_EQ(b.reply("#0P1500T1000"), "ok");
+    b.frames(1);
+    EXPECT_EQ(b.pulse[0], at[0] + (3000 - at[0]) / 50) << "the next ramp starts where the arm stopped";
+}
+
+TEST_F(Core, OnlyTwoBangsInARowStop)
+{
+    uint8_t previous = 0;
+    const auto stops = [&](const std::string &bytes) {
+        int n = 0;
+        for (char ch : bytes)
+            n += fw_rt_estop(&previous, static_cast<uint8_t>(ch));
+        return n;
+    };
+    EXPECT_EQ(stops("!"), 0);
+    EXPECT_EQ(stops("X!"), 0) << "a byte between breaks the pair";
+    EXPECT_EQ(stops("?!"), 0);
+    EXPECT_EQ(stops("!"), 1);
+    EXPECT_EQ(stops("!"), 0) << "a third starts a new pair";
+    EXPECT_EQ(stops("!!!"), 2);
+}
+
 TEST_F(Core, HostWatchdogStopsMotionWhenTheHostFallsSilent)
 {
     EXPECT_EQ(b.reply("$W=100"), "ok");

@@ -9,6 +9,8 @@ extern "C" {
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
+#include <simavr/sim_interrupts.h>
+#include <simavr/sim_io.h>
 
 #include "crc16.h"
 }
@@ -19,6 +21,16 @@ namespace {
 constexpr uint16_t kMcusr = 0x54;
 constexpr int kPorf = 0;
 constexpr int kExtrf = 1;
+// USART0 receive complete on the ATmega328P.
+constexpr uint8_t kUsartRxVector = 18;
+// EECR's data-space address, its EEPE bit, and the chip's EEPROM write time (datasheet: 3.3 ms;
+// avr-libc's figure 3.4 ms): simavr 1.6 writes at once and clears EEPE, so the harness holds
+// EEPE set for that long, and a program that waits for it waits as on the chip.
+constexpr uint16_t kEecr = 0x3F;
+constexpr int kEepe = 1;
+constexpr uint64_t kEepromWriteCycles = 3400 * SimBoard::cycles_per_us;
+// simavr puts data space at 0x800000 in the ELF's addresses.
+constexpr uint32_t kDataSpace = 0x800000;
 
 struct PinRef {
     char port;
@@ -36,9 +48,13 @@ SimBoard::SimBoard(const std::string &elf_path)
     std::memset(&fw, 0, sizeof fw);
     if (elf_read_firmware(elf_path.c_str(), &fw) != 0)
         throw std::runtime_error("cannot read " + elf_path);
-    for (uint32_t i = 0; i < fw.symbolcount; i++)
+    for (uint32_t i = 0; i < fw.symbolcount; i++) {
         if (std::strcmp(fw.symbol[i]->symbol, "_exit") == 0)
             exit_pc_ = fw.symbol[i]->addr;
+        if (fw.symbol[i]->addr >= kDataSpace)
+            symbols_.emplace_back(fw.symbol[i]->symbol,
+                                  static_cast<uint16_t>(fw.symbol[i]->addr - kDataSpace));
+    }
     if (!exit_pc_)
         throw std::runtime_error("no _exit in " + elf_path);
     std::strcpy(fw.mmcu, "atmega328p");
@@ -60,6 +76,8 @@ SimBoard::SimBoard(const std::string &elf_path)
                             on_xon, this);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                             on_xoff, this);
+    avr_irq_register_notify(avr_get_interrupt_irq(avr_, kUsartRxVector), on_rx_pending, this);
+    avr_irq_register_notify(avr_iomem_getirq(avr_, kEecr, nullptr, kEepe), on_eeprom_write, this);
     for (int ch = 0; ch < 6; ch++) {
         watches_[ch] = {this, ch};
         avr_irq_register_notify(
@@ -86,11 +104,21 @@ void SimBoard::step()
         uint8_t byte = static_cast<uint8_t>(to_send_.front());
         to_send_.pop_front();
         last_byte_sent_at_ = avr_->cycle;
+        bytes_sent_++;
         avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT), byte);
     }
     int state = avr_run(avr_);
     if (state == cpu_Done || state == cpu_Crashed)
         throw std::runtime_error("simulated CPU stopped");
+    if (eeprom_busy_until_) {
+        const bool busy = avr_->cycle < eeprom_busy_until_;
+        avr_->data[kEecr] = static_cast<uint8_t>(busy ? avr_->data[kEecr] | 1u << kEepe
+                                                      : avr_->data[kEecr] & ~(1u << kEepe));
+        if (!busy)
+            eeprom_busy_until_ = 0;
+    }
+    if (watched_ && !nonzero_at_ && avr_->data[*watched_])
+        nonzero_at_ = avr_->cycle;
 }
 
 void SimBoard::run_ms(uint64_t ms)
@@ -165,6 +193,16 @@ uint8_t SimBoard::io(uint16_t data_addr) const
     return avr_->data[data_addr];
 }
 
+void SimBoard::watch_nonzero(const std::string &symbol)
+{
+    for (const auto &[name, addr] : symbols_)
+        if (name == symbol)
+            watched_ = addr;
+    if (!watched_)
+        throw std::runtime_error("no RAM symbol " + symbol);
+    nonzero_at_.reset();
+}
+
 void SimBoard::reset_with_flag(int which)
 {
     avr_reset(avr_);
@@ -219,6 +257,20 @@ void SimBoard::on_xon(avr_irq_t *, uint32_t, void *param)
 void SimBoard::on_xoff(avr_irq_t *, uint32_t, void *param)
 {
     static_cast<SimBoard *>(param)->xoff_ = true;
+}
+
+void SimBoard::on_rx_pending(avr_irq_t *, uint32_t value, void *param)
+{
+    auto *b = static_cast<SimBoard *>(param);
+    if (value)
+        b->rx_complete_.push_back(b->avr_->cycle);
+}
+
+void SimBoard::on_eeprom_write(avr_irq_t *, uint32_t value, void *param)
+{
+    auto *b = static_cast<SimBoard *>(param);
+    if (value && !b->eeprom_busy_until_)
+        b->eeprom_busy_until_ = b->avr_->cycle + kEepromWriteCycles;
 }
 
 void SimBoard::on_pin(avr_irq_t *, uint32_t value, void *param)

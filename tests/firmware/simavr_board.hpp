@@ -1,5 +1,6 @@
 // The real armfw.elf in simavr (ATmega328P, 16 MHz): bytes in and out of USART0, every edge of
-// the six servo pins with its cycle, the ADC input on A0, resets and a forced hang.
+// the six servo pins with its cycle, the ADC input on A0, resets and a forced hang. EEPROM
+// writes take the chip's 3.4 ms.
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct avr_t;
@@ -39,6 +41,10 @@ public:
     void send_line(const std::string &line) { send(line + "\r"); }
     bool sent_all() const { return to_send_.empty(); }
     uint64_t last_byte_sent_at() const { return last_byte_sent_at_; }
+    // Whether the UART has received every byte sent, and when the last one's stop bit ended
+    // (its receive interrupt became pending).
+    bool received_all() const { return sent_all() && rx_complete_.size() == bytes_sent_; }
+    uint64_t last_stop_bit_at() const { return rx_complete_.empty() ? 0 : rx_complete_.back(); }
     // Waits for the next line (CRC-checked, CRC stripped) for which pred holds; skips others.
     std::optional<std::string> wait_line(const std::function<bool(const std::string &)> &pred,
                                          uint64_t deadline_ms = 1000);
@@ -53,6 +59,10 @@ public:
 
     void set_a0_mv(uint32_t mv);
     uint8_t io(uint16_t data_addr) const;
+    // The first cycle from now on at which the firmware's RAM variable `symbol` (its first byte)
+    // is nonzero: the harness checks after every instruction.
+    void watch_nonzero(const std::string &symbol);
+    std::optional<uint64_t> nonzero_at() const { return nonzero_at_; }
 
     void power_on_reset();
     void external_reset();
@@ -64,6 +74,8 @@ private:
     static void on_xon(avr_irq_t *irq, uint32_t value, void *param);
     static void on_xoff(avr_irq_t *irq, uint32_t value, void *param);
     static void on_pin(avr_irq_t *irq, uint32_t value, void *param);
+    static void on_rx_pending(avr_irq_t *irq, uint32_t value, void *param);
+    static void on_eeprom_write(avr_irq_t *irq, uint32_t value, void *param);
     void step();
     void reset_with_flag(int which);
 
@@ -72,6 +84,12 @@ private:
     std::deque<char> to_send_;
     bool xoff_ = false;
     uint64_t last_byte_sent_at_ = 0;
+    size_t bytes_sent_ = 0;
+    std::vector<uint64_t> rx_complete_;
+    std::vector<std::pair<std::string, uint16_t>> symbols_;  // RAM objects: name, data address
+    std::optional<uint16_t> watched_;
+    std::optional<uint64_t> nonzero_at_;
+    uint64_t eeprom_busy_until_ = 0;
     std::string received_;
     std::deque<std::string> lines_;
     int bad_crc_lines_ = 0;

@@ -45,6 +45,57 @@ protected:
         }
     }
 
+    // Every channel ramping 1000 -> 1900 µs over 3 s: 6 µs a frame.
+    void start_ramp()
+    {
+        ok("#0P1000#1P1000#2P1000#3P1000#4P1000#5P1000");
+        b.run_ms(50);
+        ok("#0P1900#1P1900#2P1900#3P1900#4P1900#5P1900T3000");
+        b.run_ms(100);
+    }
+
+    struct Stop {
+        uint64_t held_after;  // cycles from the last '!''s stop bit to the servos held
+        uint64_t alarm_after; // cycles from that stop bit to the ALARM line: the loop's delay
+    };
+
+    // Sends burst (ending in "!!") while the ramp runs. Every pulse that rises after the last
+    // '!''s stop bit must keep the width it will have from then on, on every channel.
+    Stop stop_behind(const std::string &burst)
+    {
+        b.watch_nonzero("held");
+        b.send(burst);
+        EXPECT_TRUE(b.run_until([&] { return b.received_all(); }, 2000));
+        const uint64_t stop_bit = b.last_stop_bit_at();
+        EXPECT_TRUE(b.wait_prefix("ALARM:1 emergency stop", 1000));
+        const uint64_t alarm_at = b.now();
+        b.run_ms(120);
+        for (int ch = 0; ch < 6; ch++) {
+            const auto &p = b.pulses(ch);
+            EXPECT_GE(p.size(), 4u) << ch;
+            if (p.empty())
+                continue;
+            const uint64_t held = p.back().width;
+            size_t after = 0, moved_before = 0;
+            for (size_t i = 0; i < p.size(); i++) {
+                if (p[i].rise > stop_bit) {
+                    after++;
+                    EXPECT_NEAR(double(p[i].width), double(held), double(us)) << "channel " << ch << " pulse " << i;
+                } else if (i && p[i].width > p[i - 1].width + 4 * us) {
+                    moved_before++;
+                }
+            }
+            EXPECT_GE(after, 6u) << ch;
+            EXPECT_GE(moved_before, 1u) << "channel " << ch << " was ramping before the stop";
+        }
+        EXPECT_TRUE(b.nonzero_at());
+        const uint64_t held_at = b.nonzero_at().value_or(~0ull);
+        EXPECT_GE(held_at, stop_bit);
+        b.send("\x18");  // whatever was cut off by the stop
+        EXPECT_EQ(b.command("#0P1500"), "error:8 locked");
+        return {held_at - stop_bit, alarm_at - stop_bit};
+    }
+
     // Index of the first pulse on ch with the given width (cycles, within 1 µs), or -1.
     static long first_with(const std::vector<SimBoard::Pulse> &p, uint64_t width_us, size_t from = 0)
     {
@@ -160,6 +211,65 @@ TEST_F(Firmware, EmergencyStopWithinOneFrame)
     EXPECT_GT(after[0], 1200 * us);
     EXPECT_LT(after[0], 1400 * us);
     EXPECT_EQ(b.command("#0P1500"), "error:8 locked");
+}
+
+// The stop is recognised in the receive interrupt and holds the servos there: it does not wait
+// for the main loop, busy here printing the settings into a full transmit ring.
+TEST_F(Firmware, EmergencyStopBehindASettingsDumpHoldsEveryPulseAtOnce)
+{
+    ok("$W=0");
+    ok("$B=20000"); // six moving channels draw 2265 mA with the factory currents
+    start_ramp();
+    const Stop stop = stop_behind("$$\r!!");
+    EXPECT_LT(stop.held_after, 100 * us);
+    RecordProperty("held_after_us", std::to_string(stop.held_after / us));
+}
+
+// Settings that differ from the factory's in every byte of the EEPROM record, so that $RST
+// rewrites all of it: at 3.4 ms a byte, the longest command the firmware has.
+class FirmwareLongestCommand : public Firmware {
+protected:
+    void SetUp() override
+    {
+        Firmware::SetUp();
+        for (int ch = 0; ch < 6; ch++) {
+            ok("$L" + std::to_string(ch) + "=600,2000");
+            ok("$C" + std::to_string(ch) + "=2000");
+        }
+        ok("$B=13000");
+        ok("$W=0");
+        const uint64_t sent = b.now();
+        ASSERT_EQ(b.command("$RST", 1000), "ok");
+        rst_ms = (b.now() - sent) / ms;
+        ASSERT_GT(rst_ms, 100u) << "$RST rewrote the whole record";
+        for (int ch = 0; ch < 6; ch++) {
+            ok("$L" + std::to_string(ch) + "=600,2000");
+            ok("$C" + std::to_string(ch) + "=2000");
+        }
+        ok("$B=13000");
+        ok("$W=0");
+        start_ramp();
+    }
+    uint64_t rst_ms = 0;
+};
+
+TEST_F(FirmwareLongestCommand, EmergencyStopBehindAFactoryResetHoldsEveryPulseAtOnce)
+{
+    const Stop stop = stop_behind("$RST\r!!");
+    EXPECT_GT(stop.alarm_after, 100 * ms) << "the main loop was busy writing EEPROM";
+    EXPECT_LT(stop.held_after, 100 * us);
+    RecordProperty("rst_ms", std::to_string(rst_ms));
+    RecordProperty("held_after_us", std::to_string(stop.held_after / us));
+}
+
+// 200 bytes arrive during the EEPROM writes: the 64-byte receive ring is full long before the
+// "!!", which the ring drops; the interrupt has seen it.
+TEST_F(FirmwareLongestCommand, EmergencyStopIntoAFullReceiveRingHoldsEveryPulseAtOnce)
+{
+    const Stop stop = stop_behind("$RST\r" + std::string(200, 'A') + "!!");
+    EXPECT_GT(stop.alarm_after, 50 * ms) << "the main loop was busy writing EEPROM";
+    EXPECT_LT(stop.held_after, 100 * us);
+    RecordProperty("held_after_us", std::to_string(stop.held_after / us));
 }
 
 TEST_F(Firmware, HostWatchdogStopsMotion)
