@@ -37,7 +37,8 @@ void log_to_stderr(avr_t*, const int level, const char* format, va_list args) {
 
 }  // namespace
 
-AvrBoard::AvrBoard(const std::filesystem::path& elf) {
+AvrBoard::AvrBoard(const std::filesystem::path& elf, std::uint32_t boot_delay_ms)
+    : boot_delay_ms_(boot_delay_ms), boot_at_ms_(boot_delay_ms) {
     avr_global_logger_set(&log_to_stderr);
     elf_firmware_t firmware{};
     if (elf_read_firmware(elf.c_str(), &firmware) != 0) throw std::runtime_error(elf.string() + ": cannot read firmware");
@@ -96,17 +97,24 @@ std::array<double, 6> AvrBoard::pulses_us() const {
 
 void AvrBoard::reset(fw_reset_cause, std::uint32_t now_ms) {
     advance_to(now_ms);
-    avr_reset(avr_);
-    // Whether or not simavr restarts its cycle count, board time now_ms is this cycle.
-    cycle_offset_ = static_cast<std::int64_t>(avr_->cycle) - static_cast<std::int64_t>(now_ms * kCyclesPerMs);
-    next_rx_cycle_ = 0;
+    // In reset and in the bootloader the servo pins are inputs: no pulses, every servo limp.
+    booting_ = true;
+    boot_at_ms_ = now_ms + boot_delay_ms_;
     rx_.clear();
     for (auto& pin : pins_) pin.rise_cycle = pin.last_pulse_cycle = 0;
 }
 
+void AvrBoard::start_program() {
+    avr_reset(avr_);
+    // Whether or not simavr restarts its cycle count, board time boot_at_ms_ is this cycle.
+    cycle_offset_ = static_cast<std::int64_t>(avr_->cycle) - static_cast<std::int64_t>(boot_at_ms_ * kCyclesPerMs);
+    next_rx_cycle_ = 0;
+    booting_ = false;
+}
+
 void AvrBoard::receive(std::string_view bytes, std::uint32_t now_ms) {
     advance_to(now_ms);
-    rx_.insert(rx_.end(), bytes.begin(), bytes.end());
+    if (!booting_) rx_.insert(rx_.end(), bytes.begin(), bytes.end());
 }
 
 void AvrBoard::feed_uart() {
@@ -117,6 +125,8 @@ void AvrBoard::feed_uart() {
 }
 
 void AvrBoard::advance_to(std::uint32_t now_ms) {
+    if (booting_ && now_ms < boot_at_ms_) return;
+    if (booting_) start_program();
     const auto target = static_cast<std::uint64_t>(cycle_offset_ + static_cast<std::int64_t>(now_ms * kCyclesPerMs));
     while (avr_->cycle < target) {
         feed_uart();

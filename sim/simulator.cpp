@@ -15,7 +15,7 @@ constexpr std::uint64_t kSliceUs = 2000;  // world and board step together at th
 constexpr std::uint64_t kMaxTickUs = 50'000;
 
 std::unique_ptr<Board> make_board(const SimOptions& options) {
-    if (options.firmware_elf) return std::make_unique<AvrBoard>(*options.firmware_elf);
+    if (options.firmware_elf) return std::make_unique<AvrBoard>(*options.firmware_elf, options.boot_delay_ms);
     return std::make_unique<CoreBoard>(options.boot_delay_ms);
 }
 

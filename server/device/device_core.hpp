@@ -28,7 +28,8 @@ struct Session {
     Clock::time_point last_heartbeat{};
     std::shared_ptr<Pending<Result<BannerLine>>> banner;  // set while the handshake expects one
     std::shared_ptr<Pending<Interrupt>> interrupt;         // set while ready
-    std::uint64_t banners = 0;
+    std::uint64_t banners = 0;         // board starts seen
+    bool banner_asked = false;         // the handshake's $I is in flight: a banner answers it
 };
 
 class DeviceCore : public std::enable_shared_from_this<DeviceCore> {
@@ -83,6 +84,8 @@ private:
     // Handshake (device_handshake.cpp).
     boost::asio::awaitable<Status> handshake(bool expect_banner);
     boost::asio::awaitable<Result<BannerLine>> await_banner();
+    boost::asio::awaitable<std::optional<Result<BannerLine>>> ask_banner(
+        std::shared_ptr<Session> session, std::shared_ptr<Pending<Result<BannerLine>>> waiter);
     boost::asio::awaitable<Status> configure();
 
     // Bytes and lines (device_io.cpp).

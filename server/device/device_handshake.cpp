@@ -31,13 +31,7 @@ asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
     if (!session || !session->banner) co_return make_error(errors::link_down, "no session");
     const auto waiter = session->banner;
     auto banner = co_await waiter->wait(Clock::now() + options_.banner_ask_after);
-    if (!banner && session_ == session) {
-        // No reset on open (DTR stayed up since the last close, a bridge without DTR): ask. A
-        // board still in its bootloader ignores the question and sends its own banner.
-        write("\x18", true);
-        (void)co_await command("$I", true);
-        banner = co_await waiter->wait(Clock::now() + options_.banner_timeout);
-    }
+    if (!banner && session_ == session) banner = co_await ask_banner(session, waiter);
     if (session_ == session) session->banner.reset();
     if (!banner) {
         const auto waited_ms = std::to_string((options_.banner_ask_after + options_.banner_timeout).count());
@@ -45,6 +39,31 @@ asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
                                               waited_ms + " ms: is an armd board at 115200 baud on this port?");
     }
     co_return std::move(*banner);
+}
+
+// No banner yet: either the board did not reset on open (DTR stayed up since the last close, a
+// bridge without DTR) or it is still in its bootloader, which drops every byte it gets. A line
+// sent now would be lost and time out, so first `?`, a real-time byte with nothing to wait for:
+// a running board answers with a status line, and is asked for its banner with `$I`; a board in
+// its bootloader sends its own banner when it starts.
+asio::awaitable<std::optional<Result<BannerLine>>> DeviceCore::ask_banner(
+    std::shared_ptr<Session> session, std::shared_ptr<Pending<Result<BannerLine>>> waiter) {
+    const auto reports = state_.counters.status_reports;
+    write("\x18?", true);
+    (void)co_await wait_for(
+        [reports](const DeviceState& s) -> std::optional<Status> {
+            if (s.link != LinkState::connecting || s.counters.status_reports > reports || s.banner) return Status(Ok{});
+            return std::nullopt;
+        },
+        options_.banner_timeout);
+    const auto running = session_ == session && !state_.banner && state_.counters.status_reports > reports;
+    if (running) {
+        session->banner_asked = true;
+        (void)co_await command("$I", true);
+        session->banner_asked = false;
+    }
+    auto banner = co_await waiter->wait(Clock::now() + (running ? options_.banner_timeout : std::chrono::milliseconds::zero()));
+    co_return banner;
 }
 
 asio::awaitable<Status> DeviceCore::handshake(bool expect_banner) {

@@ -101,13 +101,16 @@ void DeviceCore::on_reply(const ReplyLine& reply) {
 }
 
 void DeviceCore::on_banner(const BannerLine& banner) {
-    ++session_->banners;
-    ++state_.counters.resets;
     state_.banner = banner;
-    state_.pulses_us = {};
-    state_.moving = {};
-    state_.firmware = FirmwareState::idle;
-    update_joint_angles();
+    // Answers to the handshake's $I (a resend's too) come from a board that kept running.
+    if (!session_->banner_asked) {
+        ++session_->banners;
+        ++state_.counters.resets;
+        state_.pulses_us = {};
+        state_.moving = {};
+        state_.firmware = FirmwareState::idle;
+        update_joint_angles();
+    }
     if (session_->banner) {
         session_->banner->complete(banner);
         changed(EventKind::link, "banner");

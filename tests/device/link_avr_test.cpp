@@ -23,6 +23,11 @@ TEST(AvrLink, HandshakeMoveAndFirmwareErrors) {
         co_await rig.ready();
         CO_ASSERT_TRUE(rig.device.state().banner.has_value());
         EXPECT_EQ(rig.device.state().banner->protocol, 1);
+        // The chip sat 500 ms in its bootloader after the open's reset, past banner_ask_after.
+        const auto& c = rig.device.state().counters;
+        EXPECT_EQ(c.resets, 1u);
+        EXPECT_EQ(c.timeouts, 0u);
+        EXPECT_EQ(c.resends, 0u);
         CO_ASSERT_TRUE((co_await rig.device.move(group(0, 1500), 0ms)).ok());
         CO_ASSERT_TRUE((co_await rig.device.move(group(0, 1600), 300ms)).ok());
         const auto finished = co_await rig.device.wait_move_finished(5s);

@@ -36,6 +36,23 @@ TEST(Link, HandshakeReachesReadyAndConfiguresTheBoard) {
     });
 }
 
+// A bootloader longer than banner_ask_after (5 s of board time, 0.5 s of wall time at factor 10):
+// nothing the handshake sends may be lost in it. One reset, the open's; nothing lost or resent.
+TEST(Link, ACleanStartCountsTheResetOnOpenAndNoFaults) {
+    auto options = LinkRig::fast();
+    options.boot_delay_ms = 5000;
+    LinkRig rig("empty-area", options);
+    rig.run([&]() -> asio::awaitable<void> {
+        co_await rig.ready();
+        const auto& c = rig.device.state().counters;
+        EXPECT_EQ(c.resets, 1u);
+        EXPECT_EQ(c.timeouts, 0u);
+        EXPECT_EQ(c.resends, 0u);
+        EXPECT_EQ(c.bad_crc, 0u);
+        EXPECT_EQ(c.firmware_errors, 0u);
+    });
+}
+
 TEST(Link, MoveIsAnsweredFinishesAndTheWorldFollows) {
     LinkRig rig;
     rig.run([&]() -> asio::awaitable<void> {
@@ -194,6 +211,8 @@ TEST(Link, ANewConnectionFindsTheBoardAsTheLastOneLeftItUnlessDtrFell) {
         CO_ASSERT_TRUE(ready.ok(), ready.error().message);
         EXPECT_EQ(next.state().pulses_us[0], 1700);
         EXPECT_EQ(next.state().pulses_us[1], 1600);
+        EXPECT_EQ(next.state().counters.resets, 0u) << std::string_view("the banner that answers $I is no start");
+        EXPECT_EQ(next.state().counters.timeouts, 0u);
         EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), 1700, 0.5);
         next.stop();
         co_await pause_for(100ms);
