@@ -36,6 +36,23 @@ TEST(Link, HandshakeReachesReadyAndConfiguresTheBoard) {
     });
 }
 
+// A bootloader longer than banner_ask_after (5 s of board time, 0.5 s of wall time at factor 10):
+// nothing the handshake sends may be lost in it. One reset, the open's; nothing lost or resent.
+TEST(Link, ACleanStartCountsTheResetOnOpenAndNoFaults) {
+    auto options = LinkRig::fast();
+    options.boot_delay_ms = 5000;
+    LinkRig rig("empty-area", options);
+    rig.run([&]() -> asio::awaitable<void> {
+        co_await rig.ready();
+        const auto& c = rig.device.state().counters;
+        EXPECT_EQ(c.resets, 1u);
+        EXPECT_EQ(c.timeouts, 0u);
+        EXPECT_EQ(c.resends, 0u);
+        EXPECT_EQ(c.bad_crc, 0u);
+        EXPECT_EQ(c.firmware_errors, 0u);
+    });
+}
+
 TEST(Link, MoveIsAnsweredFinishesAndTheWorldFollows) {
     LinkRig rig;
     rig.run([&]() -> asio::awaitable<void> {
@@ -64,10 +81,10 @@ TEST(Link, FirmwareErrorsAreTypedResults) {
         const auto channel = co_await rig.device.send("#9P1500");
         CO_ASSERT_TRUE(!(channel.ok()));
         EXPECT_EQ(channel.error().code, std::string("channel_out_of_range"));
-        EXPECT_EQ(errors::firmware_code(channel.error()), 5);
+        EXPECT_EQ(errors::firmware_code(channel.error()), FW_ERR_CHANNEL);
         const auto unknown = co_await rig.device.send("BOGUS");
         CO_ASSERT_TRUE(!(unknown.ok()));
-        EXPECT_EQ(errors::firmware_code(unknown.error()), 3);
+        EXPECT_EQ(errors::firmware_code(unknown.error()), FW_ERR_UNKNOWN_COMMAND);
         EXPECT_EQ(rig.device.state().counters.firmware_errors, 2u);
         const auto refused = co_await rig.device.move(group(1, 2450), 0ms);
         CO_ASSERT_TRUE(!(refused.ok()));
@@ -194,6 +211,8 @@ TEST(Link, ANewConnectionFindsTheBoardAsTheLastOneLeftItUnlessDtrFell) {
         CO_ASSERT_TRUE(ready.ok(), ready.error().message);
         EXPECT_EQ(next.state().pulses_us[0], 1700);
         EXPECT_EQ(next.state().pulses_us[1], 1600);
+        EXPECT_EQ(next.state().counters.resets, 0u) << std::string_view("the banner that answers $I is no start");
+        EXPECT_EQ(next.state().counters.timeouts, 0u);
         EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), 1700, 0.5);
         next.stop();
         co_await pause_for(100ms);
@@ -267,7 +286,7 @@ TEST(Link, EmergencyStopLocksUntilCleared) {
         EXPECT_EQ(rig.device.state().firmware, FirmwareState::estop);
         const auto locked = co_await rig.device.move(group(2, 1600), 0ms);
         CO_ASSERT_TRUE(!(locked.ok()));
-        EXPECT_EQ(errors::firmware_code(locked.error()), 8);
+        EXPECT_EQ(errors::firmware_code(locked.error()), FW_ERR_LOCKED);
         CO_ASSERT_TRUE((co_await rig.device.clear_alarm()).ok());
         EXPECT_TRUE((co_await rig.device.move(group(2, 1600), 0ms)).ok());
     });
