@@ -59,7 +59,12 @@ void Topics::keepalive(api::WsContext& ws, const json& message) {
         return;
     }
     server_.lease().renew(id->get<std::string>(), now);
-    if (!d_.manual->keepalive()) ws.reply({{"type", "jog_keepalive"}, {"active", false}});
+    // Answered either way, so a client sees the dead-man's window it has left, or that the jog is over.
+    if (d_.manual->keepalive()) {
+        ws.reply({{"type", "jog_keepalive"}, {"active", true}, {"deadman_ms", ManualMotion::kDeadman.count()}});
+    } else {
+        ws.reply({{"type", "jog_keepalive"}, {"active", false}});
+    }
 }
 
 }  // namespace armd::routes

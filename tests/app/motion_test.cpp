@@ -52,15 +52,22 @@ TEST_F(Motion, ContinuousJogStopsOnceKeepalivesStop) {
     const double to_wire_ms = start.json()["serial_write_ms"].get<double>();
     EXPECT_GE(to_wire_ms, 0.0);
     EXPECT_LT(to_wire_ms, 5000.0);
-    // Keepalives over both paths keep it going while the base turns.
+    // Keepalives over both paths keep it going while the base turns; each WebSocket one is
+    // answered with the dead-man's window.
     EXPECT_TRUE(eventually([&] {
         ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
+        const auto answer = ws.read_topic("jog_keepalive");
+        if (!answer || !answer->value("active", false) || answer->value("deadman_ms", 0) <= 0) return false;
         return post("/api/jog/keepalive").status == 200 && angle(0) > 2;
     }, std::chrono::seconds(20)));
     // Then silence (a keepalive probe would itself keep it going): the dead-man holds the arm
     // well before the base reaches its limit, and the jog is over.
     EXPECT_TRUE(eventually([&] { return !server().get("/api/status").json()["joints"][0]["moving"].get<bool>(); }));
     EXPECT_EQ(post("/api/jog/keepalive").code(), "no_jog");
+    ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
+    const auto over = ws.read_topic("jog_keepalive");
+    ASSERT_TRUE(over);
+    EXPECT_FALSE(over->value("active", true));
     const double stopped = angle(0);
     EXPECT_LT(stopped, 90);
     EXPECT_NEAR(angle(0), stopped, 0.01);
