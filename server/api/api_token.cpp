@@ -35,6 +35,20 @@ std::string trim(std::string text) {
     return first == std::string::npos ? std::string{} : text.substr(first, last - first + 1);
 }
 
+Status write_new_token(const std::filesystem::path& file, const std::string& token) {
+    // 0600 at creation, so there is no moment when the file is readable by others.
+    Fd out{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600)};
+    if (out.fd < 0) return file_error(file, errno_text());
+    const std::string line = token + "\n";
+    if (::write(out.fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()) ||
+        ::fsync(out.fd) != 0) {
+        return file_error(file, errno_text());
+    }
+    return Ok{};
+}
+
+}  // namespace
+
 Result<std::string> read_token(const std::filesystem::path& file) {
     Fd in{::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC)};
     if (in.fd < 0) return file_error(file, errno_text());
@@ -55,20 +69,6 @@ Result<std::string> read_token(const std::filesystem::path& file) {
     if (text.size() < kTokenBytes) return file_error(file, "the token is shorter than 32 characters");
     return text;
 }
-
-Status write_new_token(const std::filesystem::path& file, const std::string& token) {
-    // 0600 at creation, so there is no moment when the file is readable by others.
-    Fd out{::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600)};
-    if (out.fd < 0) return file_error(file, errno_text());
-    const std::string line = token + "\n";
-    if (::write(out.fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()) ||
-        ::fsync(out.fd) != 0) {
-        return file_error(file, errno_text());
-    }
-    return Ok{};
-}
-
-}  // namespace
 
 Result<std::string> generate_token() {
     std::array<unsigned char, kTokenBytes> bytes{};

@@ -19,6 +19,9 @@ Result<std::string> load_or_create_token(
     const std::filesystem::path& file,
     const std::function<void(std::string_view token)>& on_created);
 
+// Reads an existing token file, with the same refusals; armd token prints it again.
+Result<std::string> read_token(const std::filesystem::path& file);
+
 // 64 hex digits from /dev/urandom.
 Result<std::string> generate_token();
 

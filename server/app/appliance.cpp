@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "api/api_token.hpp"
+#include "app/page_address.hpp"
 #include "common/log.hpp"
 #include "routes/routes.hpp"
 
@@ -38,10 +39,12 @@ device::DeviceOptions device_options(const AppConfig& c, const std::string& url,
     return options;
 }
 
-Result<std::string> token(const ServeOptions& o) {
+// `created` is the token when this start made it, else left empty.
+Result<std::string> token(const ServeOptions& o, std::string& created) {
     if (o.token_file.has_parent_path()) std::filesystem::create_directories(o.token_file.parent_path());
-    return api::load_or_create_token(o.token_file, [](std::string_view created) {
-        std::cout << "api token: " << created << std::endl;
+    return api::load_or_create_token(o.token_file, [&created](std::string_view token) {
+        std::cout << "api token: " << token << std::endl;
+        created = token;
     });
 }
 
@@ -62,9 +65,11 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
     if (!config) return config.error();
     auto store = open_store(options.db);
     if (!store) return store.error();
-    auto api_token = token(options);
+    std::string created;
+    auto api_token = token(options, created);
     if (!api_token) return api_token.error();
     auto app = std::unique_ptr<Appliance>(new Appliance(io, options, std::move(*config), std::move(*store), *api_token));
+    app->created_token_ = std::move(created);
     if (options.sim) {
         auto scenario = sim::load_scenario(options.scenario);
         if (!scenario) return scenario.error();
@@ -128,6 +133,8 @@ Status Appliance::start() {
     }
     if (auto started = server_->start(); !started) return started;
     log::info("serve.listening", {{"address", options_.address}, {"port", static_cast<int>(server_->port())}});
+    std::cout << "page: " << page_address(options_.address, server_->port(), created_token_) << std::endl;
+    created_token_.clear();
     return Ok{};
 }
 

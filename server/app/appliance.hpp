@@ -53,6 +53,8 @@ private:
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;
     std::unique_ptr<routes::MetricsFeed> metrics_;
+    // The token this start created: printed once, in the page's address, when the server listens.
+    std::string created_token_;
 };
 
 }  // namespace armd::app

@@ -17,6 +17,8 @@ struct Subcommand {
 constexpr std::array kSubcommands = {
     Subcommand{"serve", "the appliance: HTTP/WebSocket API and the page, on the arm or the simulator",
                armd::app::run_serve},
+    Subcommand{"token", "the page's address with the API token, as armd serve's first start printed it",
+               armd::app::run_token},
     Subcommand{"fk", "forward kinematics: link frames and grip pose for 5 joint angles (deg)",
                armd::app::run_fk},
     Subcommand{"ik", "inverse kinematics: every solution for a grip point (mm) and pitch (deg)",

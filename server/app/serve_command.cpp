@@ -22,6 +22,9 @@ int refuse(const Error& error, bool usage) {
 // Runs until a signal has shut the appliance down; a second signal while shutting down ends the
 // process at once, for an operator whose arm hangs.
 int serve(const ServeOptions& options) {
+    // Stdout may be a pipe whose reader left after the page's address (a supervisor, a test): a
+    // later write there fails instead of ending the appliance. Sockets never raise it (Asio).
+    std::signal(SIGPIPE, SIG_IGN);
     boost::asio::io_context io;
     auto app = Appliance::create(io, options);
     if (!app) return refuse(app.error(), false);

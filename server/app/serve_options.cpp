@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "app/cli_args.hpp"
 #include "common/resource_path.hpp"
@@ -99,23 +100,41 @@ void fill_defaults(ServeOptions& o) {
     }
 }
 
+// --help or a flag with its value (args[i + 1], then i is advanced past it).
+Status parse_common(ServeOptions& options, Args args, std::size_t& i) {
+    const std::string_view flag = args[i];
+    if (flag == "--help" || flag == "-h") {
+        options.help = true;
+        return Ok{};
+    }
+    const auto it = valued().find(flag);
+    if (it == valued().end()) return make_error("usage", "unknown option " + std::string(flag));
+    if (i + 1 >= args.size()) return make_error("usage", std::string(flag) + " needs a value");
+    return it->second(options, args[++i]);
+}
+
 }  // namespace
 
 Result<ServeOptions> parse_serve_options(Args args) {
     ServeOptions options;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view flag = args[i];
-        if (flag == "--help" || flag == "-h") options.help = true;
-        else if (flag == "--sim") options.sim = true;
+        if (flag == "--sim") options.sim = true;
         else if (flag == "--public-reads") options.public_reads = true;
-        else if (const auto it = valued().find(flag); it != valued().end()) {
-            if (i + 1 >= args.size()) return make_error("usage", std::string(flag) + " needs a value");
-            if (auto set = it->second(options, args[++i]); !set) return set.error();
-        } else {
-            return make_error("usage", "unknown option " + std::string(flag));
-        }
+        else if (auto set = parse_common(options, args, i); !set) return set.error();
     }
     if (options.sim && options.device_url) return make_error("usage", "give --sim or --device, not both");
+    fill_defaults(options);
+    return options;
+}
+
+Result<ServeOptions> parse_token_options(Args args) {
+    static const std::set<std::string_view> kTokenFlags = {"--help", "-h", "--db", "--token-file", "--listen"};
+    ServeOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (!kTokenFlags.contains(args[i])) return make_error("usage", "unknown option " + std::string(args[i]));
+        if (auto set = parse_common(options, args, i); !set) return set.error();
+    }
     fill_defaults(options);
     return options;
 }

@@ -32,5 +32,7 @@ extern const char* const kServeUsage;
 
 // Error code "usage" with a message naming the flag.
 Result<ServeOptions> parse_serve_options(Args args);
+// `armd token`'s: only --db, --token-file and --listen (and --help), with serve's defaults.
+Result<ServeOptions> parse_token_options(Args args);
 
 }  // namespace armd::app

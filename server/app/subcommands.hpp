@@ -14,5 +14,6 @@ int run_ik(Args args);
 int run_statics(Args args);
 int run_workspace(Args args);
 int run_serve(Args args);
+int run_token(Args args);
 
 }  // namespace armd::app

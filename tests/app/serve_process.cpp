@@ -26,12 +26,11 @@ std::filesystem::path fresh_dir() {
     return dir;
 }
 
-// The first `api token: <hex>` line on the child's stdout.
-std::string read_token(int fd, std::chrono::seconds deadline) {
+// What the child prints on stdout until it listens: the `page: <address>` line ends it.
+std::string read_until_page(int fd, std::chrono::seconds deadline) {
     std::string output;
     const auto end = std::chrono::steady_clock::now() + deadline;
-    const std::regex line("api token: ([0-9a-f]{64})\n");
-    std::smatch match;
+    const std::regex line("(^|\n)page: [^\n]*\n");
     while (std::chrono::steady_clock::now() < end) {
         pollfd p{fd, POLLIN, 0};
         if (::poll(&p, 1, 200) <= 0) continue;
@@ -39,9 +38,14 @@ std::string read_token(int fd, std::chrono::seconds deadline) {
         const auto n = ::read(fd, buffer, sizeof buffer);
         if (n <= 0) break;
         output.append(buffer, static_cast<std::size_t>(n));
-        if (std::regex_search(output, match, line)) return match[1];
+        if (std::regex_search(output, line)) break;
     }
-    return {};
+    return output;
+}
+
+std::string first_match(const std::string& text, const std::regex& pattern) {
+    std::smatch match;
+    return std::regex_search(text, match, pattern) ? match[1].str() : std::string{};
 }
 
 }  // namespace
@@ -81,13 +85,17 @@ void ServeProcess::start(std::vector<std::string> extra_args) {
         ::_exit(127);
     }
     ::close(out[1]);
-    if (first) token_ = read_token(out[0], std::chrono::seconds(20));
+    const std::string printed = read_until_page(out[0], std::chrono::seconds(20));
     ::close(out[0]);
-    if (!first) {
+    page_ = first_match(printed, std::regex("page: ([^\n]*)\n"));
+    if (first) {
+        token_ = first_match(printed, std::regex("api token: ([0-9a-f]{64})\n"));
+    } else {
         std::ifstream in(dir_ / "armd.db.token");
         std::getline(in, token_);
     }
     ASSERT_EQ(token_.size(), 64u) << "no token printed; see " << (dir_ / "armd.log");
+    ASSERT_FALSE(page_.empty()) << "no page address printed; see " << (dir_ / "armd.log");
     ASSERT_TRUE(eventually([&] {
         const auto status = get("/api/status");
         return status.status == 200 && status.json()["link"]["state"] == "ready";

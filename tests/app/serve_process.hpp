@@ -24,6 +24,8 @@ public:
     std::uint16_t port() const { return port_; }
     const std::string& token() const { return token_; }
     const std::filesystem::path& dir() const { return dir_; }
+    // The address of the `page:` line this start printed.
+    const std::string& printed_page() const { return page_; }
     std::string origin() const { return "http://127.0.0.1:" + std::to_string(port_); }
     // The token and the server's own Origin, plus a lease if given.
     Headers auth(const std::string& lease = {}) const;
@@ -44,6 +46,7 @@ private:
     std::filesystem::path dir_;
     std::uint16_t port_ = 0;
     std::string token_;
+    std::string page_;
     pid_t pid_ = -1;
     bool keep_dir_ = false;
 };
