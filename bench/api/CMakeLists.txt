@@ -21,3 +21,12 @@ target_compile_definitions(armd_soak PRIVATE
 target_compile_options(armd_soak PRIVATE -Wno-mismatched-new-delete)
 add_dependencies(armd_soak armd)
 armd_warnings(armd_soak)
+
+# bench_csv_export: GET /api/objects.csv of a million rows, armd's memory growth and the rate.
+add_executable(bench_csv_export bench_csv_export.cpp armd_process.cpp)
+target_link_libraries(bench_csv_export PRIVATE armd_store Boost::headers Threads::Threads)
+target_compile_definitions(bench_csv_export PRIVATE
+    ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARMD_BINARY="$<TARGET_FILE:armd>")
+add_dependencies(bench_csv_export armd)
+armd_warnings(bench_csv_export)

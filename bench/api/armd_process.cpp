@@ -52,7 +52,8 @@ fs::path make_temp_dir() {
     if (given.end_with_bench) ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     std::vector<std::string> args = {binary, "serve", "--sim",
                                      "--listen", "127.0.0.1:" + std::to_string(port),
-                                     "--db", (dir / "armd.db").string(),
+                                     "--db", given.db.empty() ? (dir / "armd.db").string() : given.db.string(),
+                                     "--token-file", (dir / "armd.db.token").string(),
                                      "--config", (dir / "al5d.json").string(),
                                      "--scenario", given.scenario.string(),
                                      "--time-factor", std::to_string(given.time_factor),

@@ -26,6 +26,8 @@ struct ArmdArgs {
     std::filesystem::path scenario = std::filesystem::path(ARMD_SOURCE_DIR) / "config/scenarios/default.json";
     double time_factor = 1.0;
     std::string log_level = "warn";
+    // The history database; empty: a fresh one in the temp directory. The token file stays there.
+    std::filesystem::path db;
     // SIGTERM to armd when the bench dies without its destructors (killed, not thrown out of).
     bool end_with_bench = false;
 };

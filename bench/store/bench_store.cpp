@@ -209,11 +209,8 @@ void report_statistics_and_csv(Store& store) {
                 stats_all.median_cpu_ms);
     std::size_t bytes = 0;
     const auto start = Clock::now();
-    const armd::Status status = store.export_csv({}, {}, [&](std::string_view chunk) {
-        bytes += chunk.size();
-        return true;
-    });
-    if (!status) die(status.error());
+    CsvExport rows = checked(store.csv_export({}, {}));
+    for (std::string chunk = checked(rows.next()); !chunk.empty(); chunk = checked(rows.next())) bytes += chunk.size();
     std::printf("CSV export, all rows: %.1f s, %.1f MB\n", elapsed_ms(start) / 1000, bytes / 1e6);
 }
 

@@ -53,12 +53,17 @@ Request to_request(BeastRequest&& req, const std::string& client_address) {
     return out;
 }
 
-BeastResponse to_beast(Response&& res, unsigned version, bool keep_alive, bool head) {
-    BeastResponse out{static_cast<http::status>(res.status), version};
+template <class Body>
+void set_head(http::response<Body>& out, const Response& res, bool keep_alive) {
     out.set(http::field::server, "armd");
     if (!res.content_type.empty()) out.set(http::field::content_type, res.content_type);
-    for (auto& [name, value] : res.headers) out.insert(name, value);
+    for (const auto& [name, value] : res.headers) out.insert(name, value);
     out.keep_alive(keep_alive);
+}
+
+BeastResponse to_beast(Response&& res, unsigned version, bool keep_alive, bool head) {
+    BeastResponse out{static_cast<http::status>(res.status), version};
+    set_head(out, res, keep_alive);
     out.body() = std::move(res.body);
     out.prepare_payload();
     // HEAD keeps the Content-Length of the GET answer but sends no body.
@@ -162,6 +167,10 @@ private:
         Handled handled = co_await handle_request(*state_, ctx);
         count(ctx.method(), handled);
         const bool keep_alive = client_keep_alive && !stop_requested_ && !state_->stopping;
+        if (handled.response.chunks) {
+            const bool streamed = co_await write_chunked(handled.response, version, keep_alive, head);
+            co_return streamed && keep_alive;
+        }
         BeastResponse response = to_beast(std::move(handled.response), version, keep_alive, head);
         const bool written = co_await write(response);
         co_return written && keep_alive;
@@ -184,6 +193,38 @@ private:
         auto [ec, n] = co_await http::async_write(stream_, response, use_tuple);
         handling_ = false;
         co_return !ec;
+    }
+
+    // The head, then each piece of the body as one chunk. Every write completes through the
+    // executor, so other sessions run between the pieces of a long body. A shutdown cuts it short.
+    net::awaitable<bool> write_chunked(Response& res, unsigned version, bool keep_alive, bool head) {
+        http::response<http::empty_body> out{static_cast<http::status>(res.status), version};
+        set_head(out, res, keep_alive);
+        out.chunked(true);
+        http::response_serializer<http::empty_body> serializer{out};
+        stream_.expires_after(state_->config.limits.write_timeout);
+        auto [ec, n] = co_await http::async_write_header(stream_, serializer, use_tuple);
+        bool sent = !ec && head;
+        while (!ec && !head && !stop_requested_) {
+            const auto piece = res.chunks();
+            if (!piece) {
+                log::warn("http.stream_failed", {{"code", piece.error().code}, {"message", piece.error().message}});
+                break;
+            }
+            sent = piece->empty();
+            stream_.expires_after(state_->config.limits.write_timeout);
+            if (sent) {
+                const auto last = http::make_chunk_last();
+                auto [last_ec, m] = co_await net::async_write(stream_, last, use_tuple);
+                sent = !last_ec;
+                break;
+            }
+            const auto chunk = http::make_chunk(net::buffer(*piece));
+            auto [chunk_ec, m] = co_await net::async_write(stream_, chunk, use_tuple);
+            ec = chunk_ec;
+        }
+        handling_ = false;
+        co_return sent;
     }
 
     net::awaitable<void> answer_and_close(Response& response) {

@@ -3,6 +3,7 @@
 // route code compiles fast; the session converts it.
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,11 +13,19 @@
 
 namespace armd::api {
 
+// The next piece of a streamed body; "" ends it. An error cuts the answer short: the session
+// closes the connection without the last chunk, so the client sees the body incomplete.
+using BodyChunks = std::function<Result<std::string>()>;
+
 struct Response {
     unsigned status = 200;
     std::string content_type = "application/json";
     std::string body;
     std::vector<std::pair<std::string, std::string>> headers;
+    // Set: the body is this instead of `body`, sent chunked (Transfer-Encoding: chunked) one
+    // piece at a time, each written before the next is asked for, so the body is never held
+    // whole and other sessions are served between the pieces.
+    BodyChunks chunks;
 
     void set_header(std::string name, std::string value) {
         headers.emplace_back(std::move(name), std::move(value));

@@ -1,5 +1,6 @@
 // GET /api/objects, /api/objects/stats and /api/objects.csv: the store's history queries.
 #include <cmath>
+#include <memory>
 
 #include "routes/body.hpp"
 #include "routes/domain_json.hpp"
@@ -103,21 +104,19 @@ api::Response stats(Domain& d, api::RequestContext& ctx) {
     return api::json_response(stats_json(*result));
 }
 
-// The store streams the export in chunks; they are gathered into the one response body the
-// server sends (with a length), which is bounded by the history the page can filter down.
+// Sent chunked as the store reads it: a million rows never sit in memory, and other requests
+// are answered between the chunks.
 api::Response csv(Domain& d, api::RequestContext& ctx) {
     const auto filter = object_filter(ctx);
     if (!filter) return refused(filter.error());
     const auto ordering = object_ordering(ctx);
     if (!ordering) return refused(ordering.error());
+    auto opened = d.store->csv_export(*filter, *ordering);
+    if (!opened) return refused(opened.error());
     api::Response response;
     response.content_type = "text/csv; charset=utf-8";
     response.set_header("Content-Disposition", "attachment; filename=\"objects.csv\"");
-    auto done = d.store->export_csv(*filter, *ordering, [&response](std::string_view chunk) {
-        response.body.append(chunk);
-        return true;
-    });
-    if (!done) return refused(done.error());
+    response.chunks = [rows = std::make_shared<store::CsvExport>(std::move(opened).value())] { return rows->next(); };
     return response;
 }
 

@@ -56,36 +56,34 @@ void append_record(std::string& out, const Statement& row) {
     out += "\r\n";
 }
 
-Status send(const CsvSink& sink, std::string& chunk) {
-    const bool more = sink(chunk);
-    chunk.clear();
-    if (!more) return make_error("export_cancelled", "the CSV receiver stopped the export");
-    return Ok{};
-}
-
 }  // namespace
 
-Status export_csv(Database& db, const ObjectFilter& filter, const Ordering& ordering,
-                  const CsvSink& sink, std::size_t chunk_bytes) {
-    if (auto status = validate(filter); !status) return status;
+Result<CsvExport> CsvExport::open(Database& db, const ObjectFilter& filter, const Ordering& ordering,
+                                  std::optional<Database> own) {
+    if (auto status = validate(filter); !status) return status.error();
     const SqlWhere where = where_clause(filter);
-    auto select = db.prepare(
+    auto select = (own ? *own : db).prepare(
         "SELECT id, job_id, time_us, mode, class, outcome, height_mm, distance_mm, confidence, "
         "destination, cycle_time_s, raw_samples FROM objects" +
         where.clause + order_clause(ordering));
     if (!select) return select.error();
-    if (auto status = select->bind_all(where.values); !status) return status;
-    std::string chunk(header);
-    for (;;) {
-        auto row = select->step();
-        if (!row) return row.error();
-        if (!*row) break;
-        append_record(chunk, *select);
-        if (chunk.size() >= chunk_bytes) {
-            if (auto status = send(sink, chunk); !status) return status;
-        }
+    if (auto status = select->bind_all(where.values); !status) return status.error();
+    return CsvExport(std::move(own), std::move(select).value());
+}
+
+Result<std::string> CsvExport::next(std::size_t chunk_bytes) {
+    std::string chunk;
+    if (!header_sent_) {
+        chunk = header;
+        header_sent_ = true;
     }
-    return chunk.empty() ? Status(Ok{}) : send(sink, chunk);
+    while (!done_ && chunk.size() < chunk_bytes) {
+        auto row = select_.step();
+        if (!row) return row.error();
+        done_ = !*row;
+        if (!done_) append_record(chunk, select_);
+    }
+    return chunk;
 }
 
 }  // namespace armd::store

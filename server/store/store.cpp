@@ -20,6 +20,10 @@ constexpr std::string_view connection_settings =
     "PRAGMA busy_timeout = 5000;"
     "PRAGMA cache_size = -65536;";
 
+constexpr std::string_view reader_settings =
+    "PRAGMA query_only = ON;"
+    "PRAGMA busy_timeout = 5000;";
+
 constexpr auto checkpoint_period = std::chrono::milliseconds(500);
 
 Result<bool> in_wal_mode(Database& db) {
@@ -39,11 +43,11 @@ Result<Store> Store::open(const std::string& path) {
     if (auto status = migrate(*db, bundled_migrations()); !status) return status.error();
     auto wal = in_wal_mode(*db);
     if (!wal) return wal.error();
-    if (!*wal) return Store(std::move(db).value(), nullptr);
+    if (!*wal) return Store(std::move(db).value(), nullptr, path);
     auto checkpointer = WalCheckpointer::start(path, checkpoint_period);
     if (!checkpointer) return checkpointer.error();
     if (auto status = db->exec("PRAGMA wal_autocheckpoint = 0;"); !status) return status.error();
-    return Store(std::move(db).value(), std::move(checkpointer).value());
+    return Store(std::move(db).value(), std::move(checkpointer).value(), path);
 }
 
 Result<Job> Store::create_job(int mode, const std::string& parameters_json,
@@ -86,9 +90,16 @@ Result<Statistics> Store::statistics(const ObjectFilter& filter, double bin_widt
     return store::statistics(db_, filter, bin_width_m);
 }
 
-Status Store::export_csv(const ObjectFilter& filter, const Ordering& ordering,
-                         const CsvSink& sink, std::size_t chunk_bytes) {
-    return store::export_csv(db_, filter, ordering, sink, chunk_bytes);
+// A file database is exported on a connection of its own: its read snapshot is the export's for
+// as long as the export lasts, while this connection's writes commit as usual beside it (on the
+// writer's connection an open statement would hold their implicit transactions open), and
+// SQLite's default 2 MB page cache bounds what the scan keeps, not the writer's 64 MiB.
+Result<CsvExport> Store::csv_export(const ObjectFilter& filter, const Ordering& ordering) {
+    if (!checkpointer_) return CsvExport::open(db_, filter, ordering);
+    auto reader = Database::open(path_);
+    if (!reader) return reader.error();
+    if (auto status = reader->exec(reader_settings); !status) return status.error();
+    return CsvExport::open(db_, filter, ordering, std::move(reader).value());
 }
 
 }  // namespace armd::store

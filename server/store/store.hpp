@@ -50,8 +50,8 @@ public:
     Status end_carry() { return store::end_carry(db_); }
     Result<std::optional<CarriedObject>> carried_object() { return store::carried_object(db_); }
     Result<Statistics> statistics(const ObjectFilter& filter, double bin_width_m);
-    Status export_csv(const ObjectFilter& filter, const Ordering& ordering, const CsvSink& sink,
-                      std::size_t chunk_bytes = default_csv_chunk_bytes);
+    // Read it with next() until it gives "" (store/csv_export.hpp); writes go on meanwhile.
+    Result<CsvExport> csv_export(const ObjectFilter& filter, const Ordering& ordering);
 
     // For maintenance and checks (integrity_check, EXPLAIN QUERY PLAN).
     Database& database() { return db_; }
@@ -59,10 +59,11 @@ public:
     CheckpointProgress checkpoints() const { return checkpointer_ ? checkpointer_->progress() : CheckpointProgress{}; }
 
 private:
-    Store(Database db, std::unique_ptr<WalCheckpointer> checkpointer)
-        : db_(std::move(db)), checkpointer_(std::move(checkpointer)) {}
+    Store(Database db, std::unique_ptr<WalCheckpointer> checkpointer, std::string path)
+        : db_(std::move(db)), checkpointer_(std::move(checkpointer)), path_(std::move(path)) {}
     Database db_;
     std::unique_ptr<WalCheckpointer> checkpointer_;  // after db_: stops before the store's connection closes
+    std::string path_;
 };
 
 }  // namespace armd::store

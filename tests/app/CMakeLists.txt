@@ -8,8 +8,10 @@ add_executable(armd_app_tests
     routes_test.cpp
     auth_test.cpp
     motion_test.cpp
-    job_test.cpp)
-target_link_libraries(armd_app_tests PRIVATE GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+    job_test.cpp
+    token_test.cpp
+    csv_export_test.cpp)
+target_link_libraries(armd_app_tests PRIVATE armd_store GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(armd_app_tests PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>"
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "store_fixture.hpp"
 
 namespace armd::store::testing {
@@ -24,6 +28,27 @@ TEST(CsvField, QuotesOnlyWhatNeedsIt) {
 
 using CsvExportTest = StoreTest;
 
+// Every chunk until the export gives "", with the sizes seen.
+struct Read {
+    std::string csv;
+    std::size_t chunks = 0;
+    std::size_t largest = 0;
+};
+
+Read read_all(CsvExport& rows, std::size_t chunk_bytes = default_csv_chunk_bytes) {
+    Read read;
+    for (;;) {
+        auto chunk = rows.next(chunk_bytes);
+        EXPECT_TRUE(chunk.ok()) << chunk.error().message;
+        if (!chunk || chunk->empty()) return read;
+        ++read.chunks;
+        read.largest = std::max(read.largest, chunk->size());
+        read.csv += *chunk;
+    }
+}
+
+std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
 TEST_F(CsvExportTest, HeaderThenOneQuotedRecordPerObject) {
     Store store = open_store();
     const Job job = start_job(store);
@@ -31,14 +56,9 @@ TEST_F(CsvExportTest, HeaderThenOneQuotedRecordPerObject) {
     odd.destination = "area \"tall\", #3";
     ASSERT_TRUE(store.record_object(odd).ok());
     ASSERT_TRUE(store.record_object(object_of(job, 0, 20)).ok());
-    std::string csv;
-    const Status status =
-        store.export_csv({}, {OrderField::time, Direction::ascending}, [&](std::string_view chunk) {
-            csv += chunk;
-            return true;
-        });
-    ASSERT_TRUE(status.ok()) << status.error().message;
-    EXPECT_EQ(csv,
+    auto rows = store.csv_export({}, {OrderField::time, Direction::ascending});
+    ASSERT_TRUE(rows.ok()) << rows.error().message;
+    EXPECT_EQ(read_all(*rows).csv,
               "id,job_id,time_utc,mode,class,outcome,height_mm,distance_mm,confidence,"
               "destination,cycle_time_s,raw_samples\r\n"
               "2,1,1970-01-01T00:00:00.000000Z,2,short,placed,20.000,118.000,0.900,bucket_left,"
@@ -47,7 +67,7 @@ TEST_F(CsvExportTest, HeaderThenOneQuotedRecordPerObject) {
               "\"area \"\"tall\"\", #3\",7.500,\"[301,305,299,302,300]\"\r\n");
 }
 
-TEST_F(CsvExportTest, StreamsInChunksAndFollowsTheFilter) {
+TEST_F(CsvExportTest, ReadsInChunksAndFollowsTheFilter) {
     Store store = open_store();
     const Job job = start_job(store);
     std::vector<SortedObject> objects;
@@ -55,39 +75,43 @@ TEST_F(CsvExportTest, StreamsInChunksAndFollowsTheFilter) {
     ASSERT_TRUE(store.record_objects(objects).ok());
     ObjectFilter filter;
     filter.from = at_seconds(100);
-    std::size_t chunks = 0;
-    std::size_t records = 0;
-    std::size_t largest = 0;
-    const Status status = store.export_csv(
-        filter, {},
-        [&](std::string_view chunk) {
-            ++chunks;
-            largest = std::max(largest, chunk.size());
-            records += static_cast<std::size_t>(std::count(chunk.begin(), chunk.end(), '\n'));
-            return true;
-        },
-        1024);
-    ASSERT_TRUE(status.ok());
-    EXPECT_EQ(records, 1 + 400u);
-    EXPECT_GT(chunks, 10u);
-    EXPECT_LT(largest, 1024u + 200u);  // a chunk ends at the first record past the size
+    auto rows = store.csv_export(filter, {});
+    ASSERT_TRUE(rows.ok());
+    const Read read = read_all(*rows, 1024);
+    EXPECT_EQ(lines(read.csv), 1 + 400u);
+    EXPECT_GT(read.chunks, 10u);
+    EXPECT_LT(read.largest, 1024u + 200u);  // a chunk ends at the first record past the size
+    EXPECT_EQ(rows->next()->size(), 0u);    // and stays done
 }
 
-TEST_F(CsvExportTest, ASinkCanStopTheExport) {
+// The export reads one snapshot on its own connection: the job keeps recording (and committing)
+// while it runs, and the rows recorded meanwhile are in the next export, not this one.
+TEST_F(CsvExportTest, TheStoreKeepsWritingWhileAnExportIsOpen) {
     Store store = open_store();
     const Job job = start_job(store);
-    std::vector<SortedObject> objects(300, object_of(job, 1, 20));
-    ASSERT_TRUE(store.record_objects(objects).ok());
-    int calls = 0;
-    const Status status = store.export_csv({}, {}, [&](std::string_view) { return ++calls < 2; },
-                                           512);
-    ASSERT_FALSE(status.ok());
-    EXPECT_EQ(status.error().code, "export_cancelled");
-    EXPECT_EQ(calls, 2);
+    ASSERT_TRUE(store.record_objects(std::vector<SortedObject>(300, object_of(job, 1, 20))).ok());
+    auto rows = store.csv_export({}, {});
+    ASSERT_TRUE(rows.ok());
+    auto first = rows->next(512);
+    ASSERT_TRUE(first.ok());
+    ASSERT_TRUE(store.record_object(object_of(job, 2, 30)).ok());
+    Store other = open_store();  // what another process sees: committed, not held back
+    ObjectQuery count_only;
+    count_only.limit = 0;
+    EXPECT_EQ(other.query_objects(count_only)->total, 301);
+    EXPECT_EQ(lines(*first + read_all(*rows, 512).csv), 1 + 300u);
+    auto again = store.csv_export({}, {});
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(lines(read_all(*again).csv), 1 + 301u);
+}
+
+TEST_F(CsvExportTest, ABadFilterIsRefusedBeforeAnythingIsRead) {
+    Store store = open_store();
     ObjectFilter bad;
     bad.mode = 9;
-    EXPECT_EQ(store.export_csv(bad, {}, [](std::string_view) { return true; }).error().code,
-              "invalid_filter");
+    const auto rows = store.csv_export(bad, {});
+    ASSERT_FALSE(rows.ok());
+    EXPECT_EQ(rows.error().code, "invalid_filter");
 }
 
 }  // namespace
