@@ -6,7 +6,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 20> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 19> kStatuses = {{
     {"job_running", 409},
     {"no_job", 409},
     {"invalid_transition", 409},
@@ -25,7 +25,6 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 20> kStatuses = {{
     {"config_unreadable", 500},
     {"config_syntax", 500},
     {"db_error", 500},
-    {"export_cancelled", 500},
     {"schema_too_new", 500},
 }};
 
