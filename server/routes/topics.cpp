@@ -42,7 +42,7 @@ Topics::Topics(api::Server& server, Domain& domain) : server_(server), d_(domain
         server_.router().add_schema(std::string("ws.") + topic.name, topic_message(topic.name, ref(topic.data)));
     }
     server_.router().add_schema("ws.client.jog_keepalive", typed_message("jog_keepalive", {{"lease_id", string()}}));
-    server_.router().add_schema("ws.reply.jog_keepalive", typed_message("jog_keepalive", {{"active", boolean()}}));
+    server_.router().add_schema("ws.reply.jog_keepalive", typed_message("jog_keepalive", {{"active", boolean()}, optional("deadman_ms", integer("ms"))}));
     server_.on_ws_message("jog_keepalive", [this](api::WsContext& ws, const json& message) { keepalive(ws, message); });
 }
 
@@ -91,7 +91,12 @@ void Topics::keepalive(api::WsContext& ws, const json& message) {
         return;
     }
     server_.lease().renew(id->get<std::string>(), now);
-    if (!d_.motion_exec->keepalive()) ws.reply({{"type", "jog_keepalive"}, {"active", false}});
+    // Answered either way, so a client sees the dead-man's window it has left, or that the jog is over.
+    if (d_.motion_exec->keepalive()) {
+        ws.reply({{"type", "jog_keepalive"}, {"active", true}, {"deadman_ms", sorting::MotionExecutor::kDeadman.count()}});
+    } else {
+        ws.reply({{"type", "jog_keepalive"}, {"active", false}});
+    }
 }
 
 }  // namespace armd::routes
