@@ -148,7 +148,7 @@ void add_history_routes(api::Server& server, Domain& d) {
     r.add("GET", "/api/objects.csv",
           {.summary = "The filtered history as CSV", .access = api::Access::public_read,
            .response_schema = string(), .content_type = "text/csv", .query = filter_params(),
-           .errors = {{400, {"invalid_request", "invalid_filter"}}, {500, {"db_error", "export_cancelled"}}}},
+           .errors = {{400, {"invalid_request", "invalid_filter"}}, {500, {"db_error"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return csv(d, ctx); }));
 }
 
