@@ -13,6 +13,11 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
     add_test(NAME browser.build-web COMMAND ${ARMD_NPM} run build WORKING_DIRECTORY ${ARMD_WEB_DIR})
     set_tests_properties(browser.build-web PROPERTIES LABELS browser FIXTURES_SETUP armd_web TIMEOUT 180)
 
+    # The page's pure modules (the event log's wording, the contract's reports) run in Node alone.
+    add_test(NAME browser.event-text
+             COMMAND ${ARMD_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/event-text.test.mjs)
+    set_tests_properties(browser.event-text PROPERTIES LABELS browser TIMEOUT 60)
+
     add_test(NAME browser.page
              COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs)
     set_tests_properties(browser.page PROPERTIES

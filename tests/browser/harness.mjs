@@ -7,6 +7,7 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join, resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { ApiContract } from './api-contract.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const repoRoot = resolve(here, '..', '..');
@@ -58,9 +59,10 @@ export async function until(what, check, deadlineMs = 15000, everyMs = 100) {
   throw new Error(`timed out after ${deadlineMs} ms waiting for ${what}${last instanceof Error ? `: ${last.message}` : ''}`);
 }
 
-// docs/server.md: the start that creates the token prints it once as `api token: <64 hex>` and
-// stores it in `<db>.token`; the printed line must agree with the file.
-const TOKEN_LINE = /^api token: ([0-9a-f]{64})$/m;
+// docs/server.md: the start that creates the token prints it once, as `api token: <64 hex>` or as
+// the page's address `page: http://<listen>/#token=<64 hex>`, and stores it in `<db>.token`; the
+// printed line must agree with the file.
+const TOKEN_LINE = /^(?:api token: |page: \S+#token=)([0-9a-f]{64})$/m;
 
 // The one place that knows how armd hands out its API token: ARMD_TOKEN if the caller knows it,
 // else the line armd prints on the start that creates it, checked against the file it stores.
@@ -99,6 +101,7 @@ export async function startArmd() {
     return response.ok;
   }, STARTUP_DEADLINE_MS, 200);
   server.token = await until('the API token', () => readApiToken(server), 5000);
+  server.contract = await ApiContract.load(server.url);
   return server;
 }
 
@@ -132,16 +135,23 @@ export function launchBrowser() {
 }
 
 // A fresh browser context (its own storage, like a second operator's browser) with the page
-// open, the token already entered, and every console error and page error recorded.
-export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token } = {}) {
+// open at `path`, the token already entered unless `token` is null, every console error and page
+// error recorded, and everything it receives checked against the server's document.
+export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token, path = '/' } = {}) {
   const context = await browser.newContext({ viewport, acceptDownloads: true });
-  await context.addInitScript((value) => { if (value) sessionStorage.setItem('armd.token', value); }, token);
+  if (token) await context.addInitScript((value) => { if (!sessionStorage.getItem('armd.token')) sessionStorage.setItem('armd.token', value); }, token);
   const page = await context.newPage();
   const problems = [];
   page.on('console', (message) => { if (message.type() === 'error') problems.push(message.text()); });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
-  await page.goto(server.url);
+  server.contract.watch(page);
+  await page.goto(`${server.url}${path}`);
   return { context, page, problems };
+}
+
+// How many fields the page found missing or of the wrong kind (web/src/contract.js).
+export function pageContractViolations(page) {
+  return page.evaluate(() => window.armdContract?.violations ?? 0);
 }
 
 export async function screenshot(page, name) {

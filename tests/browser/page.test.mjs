@@ -1,14 +1,20 @@
-// The operator page in Chromium against a real `armd serve --sim`: jogging, the dead-man on a
-// held button, an unreachable Cartesian target, a mode 2 job and its history, the CSV, the
-// emergency stop, a second operator without the lease, and screenshots of the main views.
+// The operator page in Chromium against a real `armd serve --sim`: the token prompt and the
+// token in the address, waking the limp arm, jogging, the dead-man on a held button, an
+// unreachable Cartesian target, a mode 2 job and its history, the CSV, the emergency stop, a
+// second operator without the lease, the phone width, and screenshots of the main views. Every
+// answer and WebSocket message the pages receive is checked against the server's document.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { startArmd, stopArmd, api, launchBrowser, openPage, screenshot, until } from './harness.mjs';
+import { startArmd, stopArmd, api, launchBrowser, openPage, pageContractViolations, screenshot, until } from './harness.mjs';
 
 // Chromium logs every non-2xx answer as a console error. These are the refusals the tests provoke
 // on purpose (an unreachable pose, a jog without the lease); anything else is a real error.
 const PROVOKED = /Failed to load resource: the server responded with a status of (409|422|423|403)/;
+// A page without the right token is refused (401) until it has one.
+const REFUSED = /Failed to load resource: the server responded with a status of 401/;
+const PHONE = { width: 390, height: 844 };
+const LIMP_REASON = 'The servos are limp: wake the arm first';
 
 let server;
 let browser;
@@ -79,22 +85,76 @@ before(async () => {
   await page.locator('#lease-take').click();
   await page.locator('#lease-badge', { hasText: 'you have control' }).waitFor();
   await until('the page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
-  // The servos are limp after power-up, so no joint has a position and a step jog would be refused
-  // (docs/server.md): the operator first moves the grip point to the start pose, with the wrist level.
-  const { json: poses } = await api(server, 'GET', '/api/poses');
-  const [x, y, z] = poses.poses.start.grip_mm;
-  await page.locator('#pose-x').fill(String(x));
-  await page.locator('#pose-y').fill(String(y));
-  await page.locator('#pose-z').fill(String(z));
-  await page.locator('#pose-pitch').fill('0');
-  await page.locator('#pose-move').click();
-  await until('the page to show the joints', async () => (await page.locator('#joint-base .joint-angle').textContent()) !== '—', 30000);
-  await armAtRest();
 });
 
 after(async () => {
   await browser?.close();
   await stopArmd(server);
+});
+
+// The notices under the header, as the operator reads them.
+function notices(page) {
+  return page.locator('#notices li').allTextContents();
+}
+
+test('a page without a token shows one prompt, no 401 notices, until the token is entered', async () => {
+  const visitor = await openPage(browser, server, { token: null });
+  const { page } = visitor;
+  await page.locator('#token-prompt', { hasText: 'needs the API token' }).waitFor();
+  await page.locator('#link-badge', { hasText: 'token needed' }).waitFor();
+  // Every load at start (status, history, statistics, poses, ports, model) has been refused by now.
+  await page.waitForLoadState('networkidle');
+  const shown = await notices(page);
+  assert.equal(shown.length, 1, `one prompt and nothing else: ${JSON.stringify(shown)}`);
+  assert.doesNotMatch(shown[0], /401|Load /);
+  assert.ok(await page.locator('#lease-take').isDisabled(), 'taking control waits for the token');
+  await screenshot(page, 'no-token');
+  await page.locator('#token').fill(server.token);
+  await page.locator('#token-form button[type=submit]').click();
+  await page.locator('#token-prompt').waitFor({ state: 'detached' });
+  await until('the page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
+  await until('the history to load', async () => (await page.locator('#history-total').textContent()) !== '—');
+  assert.deepEqual(await notices(page), []);
+  assert.deepEqual(visitor.problems.filter((p) => !REFUSED.test(p)), []);
+  await visitor.context.close();
+});
+
+test('the token in the address logs in, leaves the address bar, and a reload stays logged in', async () => {
+  const visitor = await openPage(browser, server, { token: null, path: `/#token=${server.token}` });
+  const { page } = visitor;
+  await until('the page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
+  const href = await page.evaluate(() => location.href);
+  assert.equal(href, `${server.url}/`, 'the token is gone from the address');
+  assert.equal(await page.evaluate(() => sessionStorage.getItem('armd.token')), server.token, 'stored as a typed token is');
+  await page.reload();
+  await until('the reloaded page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
+  assert.equal(await page.locator('#token-prompt').count(), 0);
+  assert.deepEqual(await notices(page), []);
+  assert.deepEqual(visitor.problems, []);
+  await visitor.context.close();
+});
+
+test('a fresh start: jog waits for the wake, which brings the arm to the start pose one servo at a time', async () => {
+  const { page } = operator;
+  const button = page.locator('#jog-base-plus');
+  await page.locator('#wake').waitFor({ state: 'visible' });
+  await until('the jog to say it waits for the wake', async () => (await button.getAttribute('title')) === LIMP_REASON);
+  assert.ok(await button.isDisabled(), 'jog is disabled while the servos are limp');
+  assert.match(await page.locator('#wake-reason').textContent(), /servos are limp: wake the arm first/);
+  await screenshot(page, 'wake-laptop');
+  const { json: poses } = await api(server, 'GET', '/api/poses');
+  const start = poses.poses.start;
+  await page.locator('#wake-arm').click();
+  const status = await until('the arm to reach the start pose', async () => {
+    const { json } = await api(server, 'GET', '/api/status');
+    const there = joints(json).every((j, i) => j.angle_deg !== null && Math.abs(j.angle_deg - start.joints_deg[i]) < 1) &&
+      Math.abs((json.gripper.opening_mm ?? -100) - start.gripper_mm) < 1;
+    return there ? json : null;
+  }, 60000, 200);
+  assert.equal(joints(status).length, 5);
+  await until('the jog to be enabled', async () => !(await button.isDisabled()));
+  await page.locator('#wake').waitFor({ state: 'hidden' });
+  await armAtRest();
 });
 
 test('a wrong token is refused with a clear message', async () => {
@@ -216,8 +276,37 @@ test('a second browser without the lease cannot jog', async () => {
   await second.context.close();
 });
 
-test('the operator\'s page logged no console errors', () => {
+test('at phone width every panel fits and the key controls are on screen', async () => {
+  const phone = await openPage(browser, server, { viewport: PHONE });
+  const { page } = phone;
+  await until('the page to show the joints', async () => (await page.locator('#joint-base .joint-angle').textContent()) !== '—');
+  const overflowing = await page.evaluate(() => [...document.querySelectorAll('.panel, .topbar, #notices')]
+    .filter((panel) => panel.scrollWidth > panel.clientWidth)
+    .map((panel) => `${panel.id || panel.className}: ${panel.scrollWidth} > ${panel.clientWidth}`));
+  assert.deepEqual(overflowing, []);
+  assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth), 'the page does not scroll sideways');
+  for (const selector of ['#estop', '#jog-base-minus', '#jog-base-plus', '#joint-base .joint-angle', '#joint-base .joint-limits', '#joint-base .joint-meter', '#joint-gripper .joint-meter', '#pose-move', '#job-start', '#history-csv']) {
+    const control = page.locator(selector);
+    await control.scrollIntoViewIfNeeded();
+    assert.ok(await control.isVisible(), `${selector} is visible`);
+    const box = await control.boundingBox();
+    assert.ok(box.x >= 0 && box.x + box.width <= PHONE.width, `${selector} lies within the width: ${JSON.stringify(box)}`);
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await screenshot(page, 'phone');
+  assert.deepEqual(phone.problems, []);
+  await phone.context.close();
+});
+
+test('the operator\'s page logged no console errors and read every field it needs', async () => {
   assert.deepEqual(operator.problems.filter((p) => !PROVOKED.test(p)), []);
+  assert.equal(await pageContractViolations(operator.page), 0);
+});
+
+test('every answer and WebSocket message the pages received matches the server\'s document', async () => {
+  await server.contract.settle();
+  assert.deepEqual(server.contract.violations, []);
+  assert.ok(server.contract.checked.responses > 0, 'answers were checked');
 });
 
 test('the page says when the server is unreachable and disables the controls', async () => {

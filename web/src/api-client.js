@@ -1,13 +1,15 @@
 // The REST client of docs/rest.md: the token goes in X-Api-Key, the control lease in X-Lease-Id,
-// and every failure becomes an ApiError carrying the server's {"error": {code, message}}.
+// and every failure becomes an ApiError carrying the server's {"error": {code, message, field?}}.
 import * as store from './store.js';
 import { loadToken } from './token-store.js';
+import { readErrorBody } from './contract.js';
 
 export class ApiError extends Error {
-  constructor(status, code, message) {
+  constructor(status, code, message, field = null) {
     super(message);
     this.status = status;
     this.code = code;
+    this.field = field;
   }
 }
 
@@ -39,16 +41,16 @@ function headers(body) {
   return result;
 }
 
-async function errorFrom(response) {
-  let code = `http_${response.status}`;
-  let message = response.statusText || `HTTP ${response.status}`;
+async function errorFrom(response, where) {
+  let parsed;
   try {
-    const parsed = await response.json();
-    if (parsed?.error) ({ code = code, message = message } = parsed.error);
+    parsed = await response.json();
   } catch {
     // A proxy or a crash may answer without the JSON error body; the status line still says why.
+    return new ApiError(response.status, `http_${response.status}`, response.statusText || `HTTP ${response.status}`);
   }
-  return new ApiError(response.status, code, message);
+  const error = readErrorBody(parsed, where);
+  return new ApiError(response.status, error.code ?? `http_${response.status}`, error.message ?? `HTTP ${response.status}`, error.field);
 }
 
 async function send(method, path, { body, query } = {}) {
@@ -65,7 +67,7 @@ async function send(method, path, { body, query } = {}) {
   }
   store.update('server', { reachable: true });
   if (response.status === 401) store.update('auth', { refused: true });
-  if (!response.ok) throw await errorFrom(response);
+  if (!response.ok) throw await errorFrom(response, `${method} ${path} ${response.status}`);
   if (response.status !== 401) store.update('auth', { refused: false });
   return response;
 }

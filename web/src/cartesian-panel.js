@@ -54,7 +54,7 @@ function axisRow(axis) {
     class: 'jog-button',
     id: `cart-${axis.key}-${direction > 0 ? 'plus' : 'minus'}`,
     'aria-label': `${axis.label} ${direction > 0 ? '+' : '−'}`,
-    dataset: { needs: 'lease' },
+    dataset: { needs: 'arm' },
     onclick: () => jogAxis(axis, direction),
   }, direction > 0 ? '+' : '−');
   return el('tr', {},

@@ -7,9 +7,9 @@ import { command } from './command.js';
 import { connectStream } from './ws-stream.js';
 import { loadToken, saveToken, isRemembered } from './token-store.js';
 import { takeLease, releaseLease } from './lease.js';
-import { readLink } from './contract.js';
+import { readLink, readPorts } from './contract.js';
 import { refreshStatus } from './live-state.js';
-import { showError } from './notices.js';
+import { showError, showTokenPrompt } from './notices.js';
 
 const LINK_TONE = { connected: 'ok', ready: 'ok', online: 'ok', connecting: 'warn', handshake: 'warn', reconnecting: 'warn' };
 
@@ -38,10 +38,16 @@ function showStream(ws) {
   $('#ws-state').dataset.tone = ws.state === 'live' ? 'ok' : ws.state === 'refused' ? 'bad' : 'warn';
 }
 
+// Without a token, or with one the server refused, the page says so once, at the top.
 function showAuth(auth) {
-  $('#token-message').textContent = auth.refused
+  const hasToken = Boolean(loadToken());
+  $('#token-message').textContent = auth.refused && hasToken
     ? 'The server refused this API token (401). Enter the token armd printed when it first started.'
     : '';
+  let prompt = null;
+  if (!hasToken) prompt = 'This page needs the API token to show and move the arm. Open the address armd printed at its first start (page: http://…/#token=…), which `armd token` prints again, or enter the token under Connection.';
+  else if (auth.refused) prompt = 'The server refused this API token (401). Open the address `armd token` prints, or enter the right token under Connection.';
+  showTokenPrompt(prompt);
 }
 
 function showLease() {
@@ -60,9 +66,9 @@ function showLease() {
 async function loadPorts() {
   const select = $('#port-list');
   try {
-    const ports = await api.get('/api/ports');
-    select.replaceChildren(...(ports ?? []).map((port) => el('option', { value: port.path, text: port.description ? `${port.path} — ${port.description}` : port.path })));
-    if (!ports?.length) select.append(el('option', { value: '', text: 'no serial ports found' }));
+    const ports = readPorts(await api.get('/api/ports'));
+    select.replaceChildren(...ports.map((port) => el('option', { value: port.path, text: port.description ? `${port.path} — ${port.description}` : port.path })));
+    if (!ports.length) select.append(el('option', { value: '', text: 'no serial ports found' }));
   } catch (error) {
     showError('List serial ports', error);
   }
@@ -81,12 +87,12 @@ async function connectLink() {
   const url = $('#device-url').value.trim() || $('#port-list').value;
   if (!url) return showError('Connect', { message: 'choose a serial port or enter a device URL' });
   const answer = await command('Connect', 'POST', '/api/connection', { url });
-  if (answer) store.set('link', readLink(answer.link ?? answer));
+  if (answer) store.set('link', readLink(answer, 'POST /api/connection'));
 }
 
 async function disconnectLink() {
   const answer = await command('Disconnect', 'DELETE', '/api/connection');
-  if (answer) store.set('link', readLink(answer.link ?? answer));
+  if (answer) store.set('link', readLink(answer, 'DELETE /api/connection'));
 }
 
 export function mountConnectionPanel() {

@@ -1,6 +1,10 @@
-// The server's JSON shapes, read into the shapes the panels use. docs/rest.md names the fields
-// but not every nesting, so this is the one module that knows them; the panels never read raw
-// server JSON.
+// The server's JSON, read into the shapes the panels use; the panels never read raw server JSON.
+// Each field is read under the one name the server sends (docs/rest.md, /api/openapi.json). A
+// field the page needs that is missing or of another kind is a contract violation: it is reported
+// on the console under VIOLATION_PREFIX and counted in window.armdContract.violations (the
+// browser tests fail on either), and the panel gets null for it, never a guess.
+
+export const VIOLATION_PREFIX = 'contract:';
 
 export const JOINTS = ['base', 'shoulder', 'elbow', 'wrist', 'wrist_rotate', 'gripper'];
 
@@ -13,252 +17,249 @@ export const JOINT_LABELS = {
   gripper: 'Gripper',
 };
 
-function num(source, ...keys) {
-  for (const key of keys) {
-    const value = key.split('.').reduce((object, part) => object?.[part], source);
-    if (typeof value === 'number' && Number.isFinite(value)) return value;
+const KINDS = {
+  number: (value) => typeof value === 'number' && Number.isFinite(value),
+  integer: (value) => Number.isInteger(value),
+  string: (value) => typeof value === 'string',
+  boolean: (value) => typeof value === 'boolean',
+  object: (value) => value !== null && typeof value === 'object' && !Array.isArray(value),
+  array: (value) => Array.isArray(value),
+};
+
+function shown(value) {
+  if (value === undefined) return 'nothing';
+  const text = JSON.stringify(value);
+  return text.length > 60 ? `${text.slice(0, 57)}...` : text;
+}
+
+export function reportViolation(where, problem) {
+  const counter = (globalThis.armdContract ??= { violations: 0 });
+  counter.violations += 1;
+  console.error(`${VIOLATION_PREFIX} ${where}: ${problem}`);
+}
+
+// One field under its one name. `kind` is a kind of KINDS, optionally with "|null" (the server
+// sends null for "not known") and "|absent" (the server leaves the member out).
+function field(source, where, name, kind) {
+  const [base, ...also] = kind.split('|');
+  if (!(name in source)) {
+    if (!also.includes('absent')) reportViolation(`${where}.${name}`, `missing (expected ${kind})`);
+    return null;
   }
+  const value = source[name];
+  if (value === null && also.includes('null')) return null;
+  if (KINDS[base](value)) return value;
+  reportViolation(`${where}.${name}`, `expected ${kind}, got ${shown(value)}`);
   return null;
 }
 
-function text(source, ...keys) {
-  for (const key of keys) {
-    const value = source?.[key];
-    if (typeof value === 'string' && value) return value;
-  }
-  return null;
+// Every field of `shape` ({name: kind}) from `source`, or all null when it is not an object.
+function read(source, where, shape) {
+  const object = KINDS.object(source);
+  if (!object) reportViolation(where, `expected an object, got ${shown(source)}`);
+  return Object.fromEntries(Object.entries(shape).map(([name, kind]) => [name, object ? field(source, where, name, kind) : null]));
 }
 
-export function readLink(raw) {
-  if (typeof raw === 'string') return { state: raw, url: null, message: null };
-  return {
-    state: text(raw, 'state', 'status') ?? 'unknown',
-    url: text(raw, 'url', 'device'),
-    message: text(raw, 'message', 'error', 'reason'),
-  };
+function list(source, where) {
+  if (Array.isArray(source)) return source;
+  reportViolation(where, `expected an array, got ${shown(source)}`);
+  return [];
 }
 
-export function readDevice(raw) {
-  const state = typeof raw === 'string' ? raw : text(raw, 'state', 'status') ?? 'unknown';
-  const estop = raw?.estop === true || raw?.estopped === true || /e-?stop/i.test(state);
-  return { state, estop };
+function nullable(source, where, reader) {
+  return source === null ? null : reader(source, where);
 }
 
-function readJoint(raw, index) {
-  const name = text(raw, 'name', 'joint') ?? JOINTS[index];
-  return {
-    name,
-    angle_deg: num(raw, 'angle_deg', 'position_deg'),
-    target_deg: num(raw, 'target_deg'),
-    pulse_us: num(raw, 'pulse_us'),
-    min_deg: num(raw, 'min_deg', 'limits.min_deg', 'limit_min_deg'),
-    max_deg: num(raw, 'max_deg', 'limits.max_deg', 'limit_max_deg'),
-    moving: raw?.moving === true,
-  };
+// The shapes, named as docs/rest.md names them; each reader below reads exactly these fields.
+const SHAPES = {
+  link: { state: 'string', url: 'string', message: 'string' },
+  device: { state: 'string', estop: 'boolean', moving: 'boolean' },
+  joint: { name: 'string', angle_deg: 'number|null', pulse_us: 'number', min_deg: 'number', max_deg: 'number', moving: 'boolean' },
+  gripper: { opening_mm: 'number|null', pulse_us: 'number', min_mm: 'number', max_mm: 'number', moving: 'boolean' },
+  pose: { x_mm: 'number', y_mm: 'number', z_mm: 'number', pitch_deg: 'number', roll_deg: 'number' },
+  ir: { raw: 'number', volts: 'number', distance_mm: 'number', t_ms: 'number', ambiguous: 'boolean' },
+  job: { id: 'integer', mode: 'integer', status: 'string', step: 'string', message: 'string', count: 'integer|null', counts: 'object', started_at: 'string' },
+  lease: { held: 'boolean', holder: 'string|absent', expires_in_ms: 'integer|absent' },
+  leaseGrant: { lease_id: 'string', state: 'object' },
+  poses: { poses: 'object', thresholds: 'object' },
+  thresholds: { baseline_mm: 'number', tall_below_mm: 'number' },
+  taughtPose: { joints_deg: 'array', gripper_mm: 'number' },
+  armModel: { geometry: 'object', tool_mm: 'number', dh: 'array', joints: 'array', gripper: 'object', layout: 'object' },
+  geometry: { base_height_mm: 'number', upper_arm_mm: 'number', forearm_mm: 'number', grip_mm: 'number' },
+  dhRow: { a_mm: 'number', alpha_deg: 'number', d_mm: 'number', theta_offset_deg: 'number' },
+  jointLimits: { name: 'string', min_deg: 'number', max_deg: 'number' },
+  gripperLimits: { min_mm: 'number', max_mm: 'number' },
+  page: { total: 'integer', rows: 'array' },
+  stats: { counts: 'object', classes: 'array', histogram: 'array', mean_mm: 'number|null', stddev_mm: 'number|null', throughput_per_min: 'number|null' },
+  statsClass: { class: 'string', count: 'integer' },
+  histogramBin: { from_mm: 'number', to_mm: 'number', count: 'integer' },
+  object: { id: 'integer', time: 'string', job_id: 'integer', mode: 'integer', class: 'string', height_mm: 'number', distance_mm: 'number', destination: 'string', cycle_ms: 'number', outcome: 'string' },
+  carriedObject: { phase: 'string', fate: 'string', object_id: 'integer|absent', height_mm: 'number|absent' },
+  port: { path: 'string', description: 'string' },
+  baseline: { baseline_mm: 'number' },
+  error: { code: 'string', message: 'string', field: 'string|absent' },
+};
+
+export function readLink(raw, where = 'link') {
+  const link = read(raw, where, SHAPES.link);
+  return { state: link.state ?? 'unknown', url: link.url || null, message: link.message || null };
 }
 
-export function readJoints(raw) {
-  const list = Array.isArray(raw) ? raw : Array.isArray(raw?.joints) ? raw.joints : [];
-  return list.map(readJoint);
+export function readDevice(raw, where = 'device') {
+  const device = read(raw, where, SHAPES.device);
+  return { state: device.state ?? 'unknown', estop: device.estop === true, moving: device.moving === true };
 }
 
-export function readGripper(raw) {
-  return {
-    opening_mm: num(raw, 'opening_mm', 'position_mm'),
-    pulse_us: num(raw, 'pulse_us'),
-    min_mm: num(raw, 'min_mm', 'limits.min_mm', 'closed_mm'),
-    max_mm: num(raw, 'max_mm', 'limits.max_mm', 'open_mm'),
-  };
+export function readJoints(raw, where = 'joints') {
+  return list(raw, where).map((joint, i) => read(joint, `${where}[${i}]`, SHAPES.joint));
 }
 
-export function readPose(raw) {
-  return {
-    x_mm: num(raw, 'x_mm'),
-    y_mm: num(raw, 'y_mm'),
-    z_mm: num(raw, 'z_mm'),
-    pitch_deg: num(raw, 'pitch_deg'),
-    roll_deg: num(raw, 'roll_deg'),
-  };
+export function readGripper(raw, where = 'gripper') {
+  return read(raw, where, SHAPES.gripper);
 }
 
-export function readIr(raw) {
-  return {
-    raw: num(raw, 'raw'),
-    volts: num(raw, 'volts'),
-    distance_mm: num(raw, 'distance_mm'),
-    t_ms: num(raw, 't_ms', 't'),
-    ambiguous: raw?.ambiguous === true,
-  };
+export function readPose(raw, where = 'pose') {
+  return nullable(raw, where, (pose) => read(pose, where, SHAPES.pose));
 }
 
-export function readJob(raw) {
-  if (!raw || typeof raw !== 'object') return null;
-  const job = raw.job && typeof raw.job === 'object' ? raw.job : raw;
-  return {
-    id: job.id ?? job.job_id ?? null,
-    mode: num(job, 'mode'),
-    status: text(job, 'status', 'state') ?? 'unknown',
-    step: text(job, 'step', 'current_step', 'phase'),
-    message: text(job, 'message', 'reason', 'error'),
-    counts: job.counts && typeof job.counts === 'object' ? job.counts : {},
-    count: num(job, 'count', 'params.count', 'parameters.count'),
-    started: job.started_at ?? job.start ?? job.started ?? null,
-  };
+export function readIr(raw, where = 'ir') {
+  const ir = read(raw, where, SHAPES.ir);
+  return { ...ir, ambiguous: ir.ambiguous === true };
+}
+
+export function readJob(raw, where = 'job') {
+  return nullable(raw, where, (source) => {
+    const job = read(source, where, SHAPES.job);
+    return { ...job, counts: job.counts ?? {}, message: job.message || null };
+  });
 }
 
 export const ACTIVE_JOB = new Set(['running', 'paused', 'pausing', 'stopping', 'starting']);
 
-export function readLease(raw) {
-  if (!raw || typeof raw !== 'object') return { held: false, holder: null, expires_in_ms: null };
-  const holder = text(raw, 'holder', 'client', 'held_by', 'owner');
+export function readLease(raw, where = 'lease') {
+  const lease = read(raw, where, SHAPES.lease);
+  if (lease.held && lease.holder === null) reportViolation(`${where}.holder`, 'missing while the lease is held');
+  return { held: lease.held === true, holder: lease.holder, expires_in_ms: lease.expires_in_ms };
+}
+
+// POST /api/lease: the id, and the lease's state (with its expiry) beside it.
+export function readLeaseGrant(raw, where = 'POST /api/lease') {
+  const grant = read(raw, where, SHAPES.leaseGrant);
+  const state = grant.state ? readLease(grant.state, `${where}.state`) : { expires_in_ms: null };
+  return { lease_id: grant.lease_id, expires_in_ms: state.expires_in_ms };
+}
+
+export function readStatus(raw, where = 'GET /api/status') {
+  const status = read(raw, where, { link: 'object', device: 'object', joints: 'array', gripper: 'object', pose: 'object|null', ir: 'object|null', job: 'object|null', lease: 'object' });
   return {
-    held: raw.held === true || Boolean(holder) || Boolean(raw.lease_id),
-    holder,
-    expires_in_ms: num(raw, 'expires_in_ms'),
+    link: status.link && readLink(status.link, `${where}.link`),
+    device: status.device && readDevice(status.device, `${where}.device`),
+    joints: status.joints && readJoints(status.joints, `${where}.joints`),
+    gripper: status.gripper && readGripper(status.gripper, `${where}.gripper`),
+    pose: status.pose && readPose(status.pose, `${where}.pose`),
+    ir: status.ir && readIr(status.ir, `${where}.ir`),
+    job: status.job && readJob(status.job, `${where}.job`),
+    lease: status.lease && readLease(status.lease, `${where}.lease`),
   };
 }
 
-// POST /api/lease: rest.md names `{lease_id, expires_in_ms}`; the server nests the expiry in the
-// lease's `state` beside the id.
-export function readLeaseGrant(raw) {
+// The `joints` topic: the same three members as GET /api/status.
+export function readArm(raw, where) {
+  const arm = read(raw, where, { joints: 'array', gripper: 'object', pose: 'object|null' });
   return {
-    lease_id: text(raw, 'lease_id'),
-    expires_in_ms: num(raw, 'expires_in_ms', 'state.expires_in_ms'),
+    joints: arm.joints && readJoints(arm.joints, `${where}.joints`),
+    gripper: arm.gripper && readGripper(arm.gripper, `${where}.gripper`),
+    pose: arm.pose && readPose(arm.pose, `${where}.pose`),
   };
 }
 
-export function readStatus(raw) {
+// GET /api/poses: the taught poses by name (each with its joint angles and gripper opening) and
+// the sorting thresholds.
+export function readPoses(raw, where = 'GET /api/poses') {
+  const answer = read(raw, where, SHAPES.poses);
+  const poses = Object.entries(answer.poses ?? {}).map(([name, pose]) => ({ name, ...read(pose, `${where}.poses.${name}`, SHAPES.taughtPose) }));
+  const thresholds = answer.thresholds ? read(answer.thresholds, `${where}.thresholds`, SHAPES.thresholds) : { baseline_mm: null, tall_below_mm: null };
+  return { poses, thresholds };
+}
+
+// A rectangle of the layout (a bin, an area), or the round sorting area, by its centre.
+function readRect(raw, where, round) {
+  const shape = round ? { name: 'string', x_mm: 'number', y_mm: 'number', radius_mm: 'number' } : { name: 'string', x_mm: 'number', y_mm: 'number', width_mm: 'number', depth_mm: 'number' };
+  const rect = read(raw, where, shape);
+  const diameter = round ? (rect.radius_mm ?? 0) * 2 : null;
+  return { name: rect.name ?? '', x_mm: rect.x_mm ?? 0, y_mm: rect.y_mm ?? 0, z_mm: 0, width_mm: diameter ?? rect.width_mm ?? 0, depth_mm: diameter ?? rect.depth_mm ?? 0, height_mm: 0, round };
+}
+
+// The table layout: the round sorting area, the bins and the placement areas.
+function readLayout(raw, where) {
+  const layout = read(raw, where, { sorting_area: 'object', bins: 'array', areas: 'array' });
+  const rects = (group, key) => (group ?? []).map((rect, i) => readRect(rect, `${where}.${key}[${i}]`, false));
   return {
-    link: readLink(raw?.link),
-    device: readDevice(raw?.device),
-    joints: readJoints(raw?.joints),
-    gripper: readGripper(raw?.gripper),
-    pose: readPose(raw?.pose),
-    ir: raw?.ir ? readIr(raw.ir) : null,
-    job: readJob(raw?.job),
-    lease: readLease(raw?.lease),
+    sortingArea: layout.sorting_area && readRect(layout.sorting_area, `${where}.sorting_area`, true),
+    bins: rects(layout.bins, 'bins'),
+    areas: rects(layout.areas, 'areas'),
   };
-}
-
-export function readThresholds(raw) {
-  const source = raw?.thresholds ?? raw ?? {};
-  return {
-    baseline_mm: num(source, 'baseline_mm', 'empty_mm', 'empty_baseline_mm'),
-    tall_below_mm: num(source, 'tall_below_mm', 'tall_mm', 'threshold_mm', 'short_tall_mm', 'tall_threshold_mm'),
-  };
-}
-
-// Pose names the server knows, whether it lists them as an object keyed by name or an array.
-export function readPoseNames(raw) {
-  const poses = raw?.poses ?? raw ?? {};
-  const names = [];
-  const visit = (value, prefix) => {
-    if (Array.isArray(value)) value.forEach((item, i) => names.push(item?.name ?? `${prefix}${i}`));
-    else if (value && typeof value === 'object') {
-      for (const [key, inner] of Object.entries(value)) {
-        if (key === 'thresholds') continue;
-        const isPose = inner && typeof inner === 'object' && !Array.isArray(inner) && (inner.angles_deg || inner.joints_deg || inner.x_mm !== undefined);
-        if (isPose || !inner || typeof inner !== 'object') names.push(`${prefix}${key}`);
-        else visit(inner, `${prefix}${key}.`);
-      }
-    }
-  };
-  visit(poses, '');
-  return names.filter((name) => typeof name === 'string');
-}
-
-function readDhRow(raw) {
-  return {
-    a_mm: num(raw, 'a_mm') ?? 0,
-    alpha_deg: num(raw, 'alpha_deg') ?? 0,
-    d_mm: num(raw, 'd_mm') ?? 0,
-    theta_offset_deg: num(raw, 'theta_offset_deg', 'theta_deg', 'offset_deg') ?? 0,
-  };
-}
-
-function readRect(raw, index, fallbackName) {
-  return {
-    name: text(raw, 'name', 'class', 'id') ?? `${fallbackName} ${index + 1}`,
-    x_mm: num(raw, 'x_mm', 'center.x_mm', 'centre.x_mm') ?? 0,
-    y_mm: num(raw, 'y_mm', 'center.y_mm', 'centre.y_mm') ?? 0,
-    z_mm: num(raw, 'z_mm') ?? 0,
-    width_mm: num(raw, 'width_mm', 'size_x_mm', 'diameter_mm') ?? (num(raw, 'radius_mm') ?? 30) * 2,
-    depth_mm: num(raw, 'depth_mm', 'size_y_mm', 'diameter_mm') ?? (num(raw, 'radius_mm') ?? 30) * 2,
-    height_mm: num(raw, 'height_mm') ?? 0,
-    round: num(raw, 'radius_mm', 'diameter_mm') !== null,
-  };
-}
-
-function listOf(value) {
-  if (Array.isArray(value)) return value;
-  if (value && typeof value === 'object') return Object.entries(value).map(([name, item]) => ({ name, ...item }));
-  return [];
 }
 
 // The arm model for the 3D view: a standard D-H chain (one row per joint, base to wrist rotate),
 // the tool length past the last frame, the joint limits and the table layout.
-export function readArmModel(raw) {
-  const geometry = raw?.geometry ?? raw ?? {};
-  const rows = listOf(raw?.dh ?? raw?.dh_parameters ?? geometry.dh);
-  const limits = listOf(raw?.joints ?? raw?.limits).map((joint, i) => readJoint(joint, i));
-  const layout = raw?.layout ?? raw?.table ?? {};
-  const sorting = layout.sorting_area ?? layout.sorting ?? null;
+export function readArmModel(raw, where = 'GET /api/arm/model') {
+  const model = read(raw, where, SHAPES.armModel);
+  const geometry = model.geometry ? read(model.geometry, `${where}.geometry`, SHAPES.geometry) : {};
   return {
-    dh: rows.map(readDhRow),
-    tool_mm: num(raw, 'tool_mm', 'tool.d_mm', 'tool.length_mm', 'geometry.grip_mm', 'geometry.wrist_to_grip_mm') ?? 0,
-    base_height_mm: num(geometry, 'base_height_mm') ?? 0,
-    upper_arm_mm: num(geometry, 'upper_arm_mm', 'shoulder_to_elbow_mm'),
-    forearm_mm: num(geometry, 'forearm_mm', 'elbow_to_wrist_mm'),
-    grip_mm: num(geometry, 'grip_mm', 'wrist_to_grip_mm'),
-    limits,
-    gripper: readGripper(raw?.gripper),
-    sortingArea: sorting ? readRect(sorting, 0, 'Sorting area') : null,
-    bins: listOf(layout.bins ?? layout.buckets).map((bin, i) => readRect(bin, i, 'Bin')),
-    areas: listOf(layout.areas).map((area, i) => readRect(area, i, 'Area')),
+    dh: list(model.dh ?? [], `${where}.dh`).map((row, i) => read(row, `${where}.dh[${i}]`, SHAPES.dhRow)),
+    tool_mm: model.tool_mm ?? 0,
+    base_height_mm: geometry.base_height_mm ?? 0,
+    upper_arm_mm: geometry.upper_arm_mm ?? null,
+    forearm_mm: geometry.forearm_mm ?? null,
+    grip_mm: geometry.grip_mm ?? null,
+    limits: (model.joints ?? []).map((joint, i) => read(joint, `${where}.joints[${i}]`, SHAPES.jointLimits)),
+    gripper: model.gripper ? read(model.gripper, `${where}.gripper`, SHAPES.gripperLimits) : { min_mm: null, max_mm: null },
+    ...(model.layout ? readLayout(model.layout, `${where}.layout`) : { sortingArea: null, bins: [], areas: [] }),
   };
 }
 
-export function readPage(raw) {
-  return {
-    total: num(raw, 'total') ?? (Array.isArray(raw?.rows) ? raw.rows.length : 0),
-    rows: Array.isArray(raw?.rows) ? raw.rows : Array.isArray(raw) ? raw : [],
-  };
+export function readPage(raw, where = 'GET /api/objects') {
+  const page = read(raw, where, SHAPES.page);
+  return { total: page.total ?? 0, rows: page.rows ?? [] };
 }
 
-export function readStats(raw) {
-  const histogram = listOf(raw?.histogram).map((bin) => ({
-    from_mm: num(bin, 'from_mm', 'min_mm', 'lo_mm', 'start_mm', 'bin_mm') ?? 0,
-    to_mm: num(bin, 'to_mm', 'max_mm', 'hi_mm', 'end_mm'),
-    count: num(bin, 'count', 'n') ?? 0,
-  }));
-  // Counts per class come from `classes[]`; the server's `counts` mixes classes with outcomes
-  // (placed, dropped, flagged), so only its total is taken from there.
-  const classes = Array.isArray(raw?.classes) ? raw.classes : [];
-  const counts = classes.length
-    ? Object.fromEntries(classes.map((entry) => [text(entry, 'class', 'name') ?? '—', num(entry, 'count') ?? 0]))
-    : raw?.counts && typeof raw.counts === 'object' ? { ...raw.counts } : {};
-  const total = num(raw, 'counts.total', 'total');
-  if (classes.length && total !== null) counts.total = total;
+// Counts per class come from `classes[]`; the server's `counts` mixes classes with outcomes
+// (placed, dropped, flagged), so only its total is taken from there.
+export function readStats(raw, where = 'GET /api/objects/stats') {
+  const stats = read(raw, where, SHAPES.stats);
+  const classes = (stats.classes ?? []).map((entry, i) => read(entry, `${where}.classes[${i}]`, SHAPES.statsClass));
+  const counts = Object.fromEntries(classes.map((entry) => [entry.class ?? '—', entry.count ?? 0]));
+  if (stats.counts) counts.total = field(stats.counts, `${where}.counts`, 'total', 'integer') ?? 0;
   return {
     counts,
-    histogram,
-    mean_mm: num(raw, 'mean_mm'),
-    stddev_mm: num(raw, 'stddev_mm'),
-    throughput_per_min: num(raw, 'throughput_per_min'),
+    histogram: (stats.histogram ?? []).map((bin, i) => read(bin, `${where}.histogram[${i}]`, SHAPES.histogramBin)),
+    mean_mm: stats.mean_mm,
+    stddev_mm: stats.stddev_mm,
+    throughput_per_min: stats.throughput_per_min,
   };
 }
 
-export function readObject(raw) {
-  return {
-    id: raw?.id ?? null,
-    time: raw?.time ?? raw?.t ?? raw?.sorted_at ?? raw?.created_at ?? raw?.placed_at ?? null,
-    job: raw?.job_id ?? raw?.job ?? null,
-    mode: num(raw, 'mode'),
-    class: text(raw, 'class', 'klass', 'category') ?? '—',
-    height_mm: num(raw, 'height_mm'),
-    distance_mm: num(raw, 'distance_mm'),
-    destination: text(raw, 'destination', 'bin', 'area') ?? '—',
-    cycle_ms: num(raw, 'cycle_ms', 'cycle_time_ms'),
-    outcome: text(raw, 'outcome', 'result') ?? '—',
-  };
+export function readObject(raw, where = 'object') {
+  const object = read(raw, where, SHAPES.object);
+  return { ...object, job: object.job_id };
+}
+
+// The `carried_object` topic: the object found in the jaws when a job starts.
+export function readCarriedObject(raw, where = 'carried_object') {
+  return read(raw, where, SHAPES.carriedObject);
+}
+
+export function readPorts(raw, where = 'GET /api/ports') {
+  return list(raw, where).map((port, i) => read(port, `${where}[${i}]`, SHAPES.port));
+}
+
+export function readBaseline(raw, where = 'POST /api/calibration/baseline') {
+  return read(raw, where, SHAPES.baseline).baseline_mm;
+}
+
+// Every error answer: {"error": {code, message, field?}}, field naming the member at fault.
+export function readErrorBody(raw, where) {
+  const body = read(raw, where, { error: 'object' });
+  return body.error ? read(body.error, `${where}.error`, SHAPES.error) : { code: null, message: null, field: null };
 }

@@ -1,8 +1,10 @@
-// The live event log: every job transition and every sorted object as the stream reports them,
-// newest first, capped so a long shift does not grow the page without bound.
-import { $, el, clockTime, fmt } from './dom.js';
+// The live event log: every job transition, every sorted object, the link's changes and the
+// object found in the jaws at a job's start, as the stream reports them, newest first, capped so
+// a long shift does not grow the page without bound.
+import { $, el, clockTime } from './dom.js';
 import { onTopic } from './ws-stream.js';
-import { readJob } from './contract.js';
+import { readJob, readObject, readLink, readCarriedObject } from './contract.js';
+import { describeJob, describeObject, describeLink, describeCarriedObject } from './event-text.js';
 
 const MAX_ENTRIES = 200;
 
@@ -12,23 +14,9 @@ function log(kind, text) {
   while (list.children.length > MAX_ENTRIES) list.lastElementChild.remove();
 }
 
-function describeJob(raw) {
-  const job = readJob(raw);
-  const step = job.step ? ` — ${job.step}` : '';
-  const message = job.message ? ` (${job.message})` : '';
-  return `job ${job.id ?? '?'} (mode ${job.mode ?? '?'}): ${job.status}${step}${message}`;
-}
-
-function describeObject(object) {
-  const height = fmt(object?.height_mm, 1, 'mm');
-  const where = object?.destination ? ` → ${object.destination}` : '';
-  const outcome = object?.outcome && object.outcome !== 'sorted' ? ` [${object.outcome}]` : '';
-  return `object ${object?.class ?? '?'} ${height}${where}${outcome}`;
-}
-
 export function mountEventLog() {
-  onTopic('job', (data) => log('job', describeJob(data)));
-  onTopic('object', (data) => log('object', describeObject(data?.object ?? data)));
-  onTopic('link', (data) => log('link', `link ${data?.state ?? data?.link?.state ?? data}`));
-  onTopic('lease', (data) => log('lease', data?.held || data?.holder ? `control taken by ${data.holder ?? 'an operator'}` : 'control released'));
+  onTopic('job', (data) => log('job', describeJob(readJob(data, 'topic job'))));
+  onTopic('object', (data) => log('object', describeObject(readObject(data, 'topic object'))));
+  onTopic('link', (data) => log('link', describeLink(readLink(data, 'topic link'))));
+  onTopic('carried_object', (data) => log('carried', describeCarriedObject(readCarriedObject(data, 'topic carried_object'))));
 }

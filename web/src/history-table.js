@@ -24,8 +24,8 @@ function formatTime(value) {
   return Number.isNaN(date.getTime()) ? String(value) : date.toLocaleString([], { hour12: false });
 }
 
-function row(raw) {
-  const object = readObject(raw);
+function row(raw, i) {
+  const object = readObject(raw, `GET /api/objects.rows[${i}]`);
   return el('tr', {},
     el('td', { text: formatTime(object.time) }),
     el('td', { class: 'num', text: object.job ?? '—' }),

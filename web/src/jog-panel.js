@@ -5,7 +5,7 @@ import * as store from './store.js';
 import { JOINTS, JOINT_LABELS } from './contract.js';
 import { pressJog, releaseJog, isHolding, installJogSafety } from './jog-hold.js';
 import { command } from './command.js';
-import { refreshControls } from './controls.js';
+import { refreshControls, armPositionKnown } from './controls.js';
 
 // The paper drove each servo from the keyboard; the upper key moves a joint +, the one below −.
 export const JOG_KEYS = {
@@ -49,7 +49,7 @@ function jogButton(joint, direction) {
     id: `jog-${joint}-${direction > 0 ? 'plus' : 'minus'}`,
     'aria-label': `${JOINT_LABELS[joint]} ${sign} (key ${key})`,
     'aria-keyshortcuts': key,
-    dataset: { joint, direction: String(direction), needs: 'lease' },
+    dataset: { joint, direction: String(direction), needs: 'arm' },
   }, sign, el('kbd', { text: key }));
   button.addEventListener('pointerdown', (event) => {
     if (event.button !== 0) return;
@@ -73,9 +73,9 @@ function jointRow(joint) {
   return el('tr', { id: `joint-${joint}`, dataset: { joint } },
     el('th', { scope: 'row', text: JOINT_LABELS[joint] }),
     el('td', { class: 'jog-pair' }, jogButton(joint, -1), jogButton(joint, 1)),
-    el('td', { class: 'num joint-angle', 'aria-live': 'off', text: '—' }),
-    el('td', { class: 'num joint-pulse', text: '—' }),
-    el('td', { class: 'num joint-limits', text: '—' }),
+    el('td', { class: 'num joint-angle', 'aria-live': 'off', dataset: { label: 'angle' }, text: '—' }),
+    el('td', { class: 'num joint-pulse', dataset: { label: 'pulse' }, text: '—' }),
+    el('td', { class: 'num joint-limits', dataset: { label: 'limits' }, text: '—' }),
     el('td', { class: 'joint-meter-cell' }, el('meter', { class: 'joint-meter', min: 0, max: 1, value: 0.5, 'aria-label': `${JOINT_LABELS[joint]} position within its limits` })),
   );
 }
@@ -115,7 +115,7 @@ function onKeyDown(event) {
   const jog = KEY_TO_JOG[event.key.toLowerCase()];
   if (!jog) return;
   event.preventDefault();
-  if (event.repeat || document.body.dataset.control !== 'granted') return;
+  if (event.repeat || document.body.dataset.control !== 'granted' || armPositionKnown() !== true) return;
   pressJog(jog[0], jog[1], jogOptions());
 }
 

@@ -4,7 +4,8 @@
 import * as api from './api-client.js';
 import * as store from './store.js';
 import * as stream from './ws-stream.js';
-import { readStatus, readJoints, readGripper, readPose, readLink, readJob, readLease, readIr } from './contract.js';
+import { loadToken } from './token-store.js';
+import { readStatus, readArm, readLink, readJob, readIr } from './contract.js';
 
 const POLL_WHILE_LIVE_MS = 3000;
 const POLL_WITHOUT_STREAM_MS = 1000;
@@ -31,7 +32,7 @@ async function poll() {
     applyStatus(readStatus(await api.get('/api/status')));
   } catch (error) {
     refused = error.status === 401;
-    const state = error.status === 0 ? 'server unreachable' : refused ? 'token refused' : 'server error';
+    const state = error.status === 0 ? 'server unreachable' : refused ? (loadToken() ? 'token refused' : 'token needed') : 'server error';
     store.set('link', { state, url: null, message: error.status === 0 ? null : error.message });
   } finally {
     clearTimeout(pollTimer);  // a poll started by refreshStatus meanwhile: keep one timer
@@ -40,10 +41,10 @@ async function poll() {
 }
 
 function onJoints(data) {
-  if (Array.isArray(data)) return store.set('joints', readJoints(data));
-  if (data?.joints) store.set('joints', readJoints(data.joints));
-  if (data?.gripper) store.set('gripper', readGripper(data.gripper));
-  if (data?.pose) store.set('pose', readPose(data.pose));
+  const arm = readArm(data, 'topic joints');
+  if (arm.joints) store.set('joints', arm.joints);
+  if (arm.gripper) store.set('gripper', arm.gripper);
+  store.set('pose', arm.pose);
 }
 
 // Polls now (a new token was entered) and restarts the poll's rhythm from here.
@@ -53,9 +54,8 @@ export function refreshStatus() {
 
 export function startLiveState() {
   stream.onTopic('joints', onJoints);
-  stream.onTopic('link', (data) => store.set('link', readLink(data?.link ?? data)));
-  stream.onTopic('job', (data) => store.set('job', readJob(data)));
-  stream.onTopic('lease', (data) => store.set('lease', readLease(data?.lease ?? data)));
-  stream.onTopic('ir', (data) => store.set('ir', readIr(data)));
+  stream.onTopic('link', (data) => store.set('link', readLink(data, 'topic link')));
+  stream.onTopic('job', (data) => store.set('job', readJob(data, 'topic job')));
+  stream.onTopic('ir', (data) => store.set('ir', readIr(data, 'topic ir')));
   poll();
 }

@@ -3,11 +3,13 @@ import './styles.css';
 import * as store from './store.js';
 import { watchControls, refreshControls } from './controls.js';
 import { restoreLease } from './lease.js';
+import { takeTokenFromAddress } from './token-store.js';
 import { connectStream } from './ws-stream.js';
 import { startLiveState } from './live-state.js';
 import { mountEstop } from './estop.js';
 import { mountConnectionPanel } from './connection-panel.js';
 import { mountJogPanel } from './jog-panel.js';
+import { mountWakeArm } from './wake-arm.js';
 import { mountCartesianPanel } from './cartesian-panel.js';
 import { mountIrChart } from './ir-chart.js';
 import { mountArmView, loadArmModel } from './arm-view.js';
@@ -39,11 +41,13 @@ function reloadWhenBack() {
 }
 
 function start() {
+  takeTokenFromAddress();
   store.set('server', { reachable: true });
   store.set('auth', { refused: false });
   mountEstop();
   mountConnectionPanel();
   mountJogPanel();
+  mountWakeArm();
   mountCartesianPanel();
   mountIrChart();
   mountArmView();

@@ -16,14 +16,14 @@ function jobBody() {
 async function startJob(event) {
   event.preventDefault();
   const answer = await command('Start sorting', 'POST', '/api/jobs', jobBody());
-  if (answer) store.set('job', readJob(answer));
+  if (answer) store.set('job', readJob(answer, 'POST /api/jobs'));
 }
 
 async function steer(action, label) {
   const job = store.get('job');
   if (!job?.id) return;
   const answer = await command(label, 'POST', `/api/jobs/${encodeURIComponent(job.id)}/${action}`);
-  if (answer) store.set('job', readJob(answer));
+  if (answer) store.set('job', readJob(answer, `POST /api/jobs/{id}/${action}`));
 }
 
 function showJob(job) {

@@ -4,7 +4,7 @@ import { $, el, fmt } from './dom.js';
 import * as api from './api-client.js';
 import * as store from './store.js';
 import { command } from './command.js';
-import { readPoseNames, readThresholds } from './contract.js';
+import { readPoses, readBaseline } from './contract.js';
 import { showInfo, showError } from './notices.js';
 
 // The paper's poses, offered until the server lists its own.
@@ -19,10 +19,9 @@ function showPoseNames(names) {
 
 export async function loadPoses() {
   try {
-    const raw = await api.get('/api/poses');
-    const names = readPoseNames(raw);
-    showPoseNames(names.length ? names : PAPER_POSES);
-    store.set('thresholds', readThresholds(raw));
+    const { poses, thresholds } = readPoses(await api.get('/api/poses'));
+    showPoseNames(poses.length ? poses.map((pose) => pose.name) : PAPER_POSES);
+    store.set('thresholds', thresholds);
   } catch (error) {
     if (error.status !== 0) showError('Load taught poses', error);
   }
@@ -41,7 +40,7 @@ async function teach(event) {
 async function calibrate() {
   $('#baseline-result').textContent = 'measuring the empty sorting area…';
   const answer = await command('Baseline calibration', 'POST', '/api/calibration/baseline');
-  $('#baseline-result').textContent = answer ? `baseline ${fmt(answer.baseline_mm, 1, 'mm')}` : 'not measured';
+  $('#baseline-result').textContent = answer ? `baseline ${fmt(readBaseline(answer), 1, 'mm')}` : 'not measured';
   if (answer) loadPoses();
 }
 

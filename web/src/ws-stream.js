@@ -4,7 +4,7 @@ import * as store from './store.js';
 import { loadToken } from './token-store.js';
 import { showError } from './notices.js';
 
-const TOPICS = ['ir', 'joints', 'link', 'job', 'object', 'lease'];
+const TOPICS = ['ir', 'joints', 'link', 'job', 'object', 'carried_object'];
 // Above the GP2Y0A21's ~26 Hz, so the IR chart gets every reading the sensor makes.
 const MAX_RATE_HZ = 50;
 const FIRST_RETRY_MS = 500;
@@ -41,7 +41,8 @@ export function connectStream() {
   store.set('ws', { state: 'connecting' });
   socket = new WebSocket(url);
   socket.onopen = () => {
-    socket.send(JSON.stringify({ type: 'auth', token }));
+    // No token is not an empty token: the server then grants read access or closes, never counts a bad guess.
+    socket.send(JSON.stringify(token ? { type: 'auth', token } : { type: 'auth' }));
     socket.send(JSON.stringify({ type: 'subscribe', topics: TOPICS, max_rate_hz: MAX_RATE_HZ }));
   };
   socket.onmessage = (event) => dispatch(event.data);
