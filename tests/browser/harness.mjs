@@ -16,6 +16,7 @@ const requireFromWeb = createRequire(join(repoRoot, 'web', 'package.json'));
 const { chromium } = requireFromWeb('playwright-core');
 
 const STARTUP_DEADLINE_MS = 30000;
+const PAGE_DEADLINE_MS = 120000;
 
 function required(name, fallback) {
   const value = process.env[name] ?? fallback;
@@ -139,6 +140,9 @@ export function launchBrowser() {
 // error recorded, and everything it receives checked against the server's document.
 export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token, path = '/' } = {}) {
   const context = await browser.newContext({ viewport, acceptDownloads: true });
+  // On a host shared with compilers Chromium has been seen to take 35 s to load and start the
+  // page; Playwright's 30 s default then fails a test that is not wrong.
+  context.setDefaultTimeout(PAGE_DEADLINE_MS);
   if (token) await context.addInitScript((value) => { if (!sessionStorage.getItem('armd.token')) sessionStorage.setItem('armd.token', value); }, token);
   const page = await context.newPage();
   const problems = [];
