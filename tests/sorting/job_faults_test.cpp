@@ -1,12 +1,10 @@
 // Faults under a running job, through the simulator's fault injection: the link pulled out in
 // every phase of the sort cycle (100 times), the board reset mid-job, and byte noise on the line
-// for a whole job. Each time: the job ends interrupted or cleanly, nothing moves until someone
-// acts, and the database holds exactly the objects the simulator's truth has in the bins.
+// for a whole job. A pulled link or a reset interrupts the job and nothing moves until someone
+// acts; noise only costs lines sent again, and the job completes with every object in its bin.
+// Each time the database holds exactly the objects the simulator's truth has in the bins.
 #include <algorithm>
 #include <array>
-#include <boost/asio/steady_timer.hpp>
-#include <boost/asio/this_coro.hpp>
-#include <boost/asio/use_awaitable.hpp>
 #include <cstdio>
 #include <map>
 
@@ -42,21 +40,6 @@ private:
     device::Subscription subscription_;
 };
 
-boost::asio::awaitable<void> pause_for(std::chrono::milliseconds ms) {
-    boost::asio::steady_timer timer(co_await boost::asio::this_coro::executor, ms);
-    co_await timer.async_wait(boost::asio::use_awaitable);
-}
-
-// Resumes once `probe` holds, checking every 10 ms; false at the deadline.
-boost::asio::awaitable<bool> until(const std::function<bool()>& probe, std::chrono::milliseconds deadline) {
-    const auto end = Clock::now() + deadline;
-    while (!probe()) {
-        if (Clock::now() > end) co_return false;
-        co_await pause_for(10ms);
-    }
-    co_return true;
-}
-
 // Objects per bin by the simulator's truth, and placed rows per destination in the database.
 std::map<std::string, int> binned_in_truth(const nlohmann::json& truth) {
     std::map<std::string, int> bins;
@@ -90,11 +73,15 @@ std::array<double, 6> servo_positions(Stack& stack) {
     return positions;
 }
 
-// The arm holds still: no servo position changes over a quarter second of wall time.
+// The arm holds still with nobody asking. Whatever the host sent as the link came back (a move
+// replayed, a job resumed) is on the line ahead of a status query sent now, so by the board's
+// answer to it the moment has passed: its pulses and the simulator's servos are as they were.
 boost::asio::awaitable<bool> holds_still(Stack& stack) {
     const auto before = servo_positions(stack);
-    co_await pause_for(250ms);
-    co_return servo_positions(stack) == before;
+    const auto pulses_before = stack.device().state().pulses_us;
+    const auto status = co_await stack.device().query_status();
+    EXPECT_TRUE(status.ok()) << (status.ok() ? "" : status.error().message);
+    co_return status.ok() && status->pulses_us == pulses_before && servo_positions(stack) == before;
 }
 
 void set_unplugged(Stack& stack, bool unplugged) {
@@ -131,7 +118,8 @@ boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, Jo
 
     const auto plugged_at = Clock::now();
     set_unplugged(stack, false);
-    CO_ASSERT(co_await until([&] { return watch.entered(device::LinkState::ready, plugged_at).has_value(); }, 5s));
+    CO_ASSERT((co_await stack.device().wait_ready(5000ms)).ok());
+    CO_ASSERT(watch.entered(device::LinkState::ready, plugged_at).has_value());
     const auto up = *watch.entered(device::LinkState::ready, plugged_at) - plugged_at;
     EXPECT_LT(up, 1s);
     figures.worst_up = std::max<std::chrono::duration<double, std::milli>>(figures.worst_up, up);
@@ -207,22 +195,25 @@ TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
                 s.set_line_faults(0.0, 0.0);
                 return 0;
             });
-            // Sorting goes on, or stops cleanly where the noise cost a command its every retry.
-            EXPECT_TRUE(ended.state == JobState::completed || ended.state == JobState::error ||
-                        ended.state == JobState::interrupted)
-                << to_string(ended.state) << ": " << ended.message;
+            // A damaged line is refused by its checksum and sent again, so the noise costs time,
+            // not objects: the job completes with every object sorted.
+            EXPECT_EQ(ended.state, JobState::completed) << to_string(ended.state) << ": " << ended.message;
+            EXPECT_EQ(ended.sorted(), kObjects) << ended.message;
             // A byte damaged into a '!' is no emergency stop: that takes two in a row.
             EXPECT_NE(stack.device().state().firmware, device::FirmwareState::estop) << ended.message;
             const auto& counters = stack.device().state().counters;
             EXPECT_GT(counters.bad_crc + counters.firmware_errors + counters.timeouts, 0u) << "the noise was noticed";
-            // No garbled command moved anything: every object sits where its class sends it.
+            // No garbled command moved anything: all of them sit in the bin their class sends them to.
             const auto truth = stack.truth();
             const auto& thresholds = stack.service().config().settings.thresholds;
+            int binned = 0;
             for (const auto& object : truth["objects"]) {
                 if (object["place"] != "bin") continue;
+                ++binned;
                 const auto cls = testing::true_class(object["height_mm"].get<double>(), thresholds);
                 EXPECT_EQ(object["location"], cls == store::HeightClass::tall_object ? "right" : "left");
             }
+            EXPECT_EQ(binned, kObjects);
             EXPECT_EQ(placed_in_store(stack.store()), binned_in_truth(truth));
             std::printf("figure: noise_board_minutes %.1f\nfigure: noise_objects_sorted %lld\n"
                         "figure: noise_bad_crc %llu\nfigure: noise_resends %llu\nfigure: noise_timeouts %llu\n"
