@@ -128,7 +128,7 @@ int ServeProcess::terminate() {
             pid_ = -1;
             return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a poll interval: waitpid has no timeout
     }
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, &status, 0);

@@ -160,22 +160,32 @@ TEST(Link, UnplugDisconnectsWithinASecondAndReconnectsWithoutReplay) {
     });
 }
 
-asio::awaitable<void> pause_for(std::chrono::milliseconds wall) {
-    asio::steady_timer timer(co_await asio::this_coro::executor, wall);
-    co_await timer.async_wait(asio::use_awaitable);
+// True once the simulator's truth shows a client on its pty (`present`) or none, false at the
+// deadline. The next step depends on the board having seen the port come or go (DTR), and the
+// simulator sees that by polling the pty, with no event to wait for: this polls its truth.
+asio::awaitable<bool> simulator_sees_client(LinkRig& rig, bool present) {
+    const auto deadline = Clock::now() + 5s;
+    asio::steady_timer poll(co_await asio::this_coro::executor);
+    while (rig.sim.truth()["ports"][0]["open"].get<bool>() != present) {
+        if (Clock::now() > deadline) co_return false;
+        poll.expires_after(5ms);  // a poll interval, the simulator's own
+        co_await poll.async_wait(asio::use_awaitable);
+    }
+    co_return true;
 }
 
-// Another program on the port: it opens it, sets HUPCL, and closes it after a while (long enough
-// for the simulator, which polls the pty, to see it come and go).
-asio::awaitable<void> open_with_hangup(const std::filesystem::path& link) {
-    const int fd = ::open(link.c_str(), O_RDWR | O_NOCTTY);
+// Another program on the port: it opens it, sets HUPCL, and closes it once the simulator has
+// seen it come, then waits for the simulator to see it go.
+asio::awaitable<void> open_with_hangup(LinkRig& rig) {
+    const int fd = ::open(rig.link_path.c_str(), O_RDWR | O_NOCTTY);
     EXPECT_GE(fd, 0);
     termios tio{};
     ::tcgetattr(fd, &tio);
     tio.c_cflag |= HUPCL;
     ::tcsetattr(fd, TCSANOW, &tio);
-    co_await pause_for(100ms);
+    EXPECT_TRUE(co_await simulator_sees_client(rig, true));
     ::close(fd);
+    EXPECT_TRUE(co_await simulator_sees_client(rig, false));
 }
 
 // armd clears HUPCL, so DTR stays up when it closes the port or dies: the next armd finds the
@@ -187,7 +197,7 @@ TEST(Link, ANewConnectionFindsTheBoardAsTheLastOneLeftItUnlessDtrFell) {
         co_await rig.ready();
         CO_ASSERT_TRUE((co_await rig.device.move(group(0, 1700, 1, 1600), 0ms)).ok());
         rig.device.stop();
-        co_await pause_for(100ms);  // the simulator sees the port closed
+        CO_ASSERT_TRUE(co_await simulator_sees_client(rig, false));
         Device next(rig.io.get_executor(), test_options(rig.link_path.string()), shipped_arm(), shipped_sensor());
         next.start();
         const auto ready = co_await next.wait_ready(10s);
@@ -196,9 +206,8 @@ TEST(Link, ANewConnectionFindsTheBoardAsTheLastOneLeftItUnlessDtrFell) {
         EXPECT_EQ(next.state().pulses_us[1], 1600);
         EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), 1700, 0.5);
         next.stop();
-        co_await pause_for(100ms);
-        co_await open_with_hangup(rig.link_path);
-        co_await pause_for(100ms);
+        CO_ASSERT_TRUE(co_await simulator_sees_client(rig, false));
+        co_await open_with_hangup(rig);
         Device after_hangup(rig.io.get_executor(), test_options(rig.link_path.string()), shipped_arm(), shipped_sensor());
         after_hangup.start();
         const auto again = co_await after_hangup.wait_ready(10s);

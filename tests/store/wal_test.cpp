@@ -32,7 +32,7 @@ TEST_F(WalTest, CommitsNeverCheckpointAndTheBackgroundOneCatchesUp) {
         while (std::chrono::steady_clock::now() < deadline) {
             progress = store.checkpoints();
             if (progress.runs > 0 && progress.wal_frames > 0 && progress.checkpointed_frames == progress.wal_frames) break;
-            std::this_thread::sleep_for(50ms);
+            std::this_thread::sleep_for(50ms);  // a poll interval: the checkpointer signals nothing
         }
         EXPECT_GT(progress.wal_frames, 0);
         EXPECT_EQ(progress.checkpointed_frames, progress.wal_frames);
