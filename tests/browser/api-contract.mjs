@@ -1,7 +1,9 @@
 // Checks what a page receives against the server's own document: every /api/ response (matched
 // by method and path template, validated against the schema of its status) and every WebSocket
-// message (components.schemas["ws.<topic>"] for a topic's data, "ws.<type>" for a direct reply,
-// "ws.client.<type>" for what the page sends), with ajv. The violations are collected; each test
+// message (components.schemas["ws.<topic>"] for a topic's whole message, "ws.reply.<type>" for a
+// direct reply, "ws.client.<type>" for what the page sends), with ajv. The document is complete: a
+// path, method or status it does not declare, a JSON answer without a schema and a message
+// without its ws.* schema are violations too. The violations are collected; each test
 // file asserts there are none.
 import { createRequire } from 'node:module';
 import { join, resolve, dirname } from 'node:path';
@@ -13,11 +15,6 @@ const Ajv = requireFromWeb('ajv').default;
 const Ajv2020 = requireFromWeb('ajv/dist/2020').default;
 const addFormats = requireFromWeb('ajv-formats').default;
 
-// Whether the document claims to be complete. While false (today: issue 13's typed contract is
-// not merged), only what the document declares is checked. When true, a path, method or status
-// that the document does not declare, a JSON answer without a schema, and a WebSocket message
-// without its ws.* schema are violations too. Turn it on with the typed document.
-export const REQUIRE_COMPLETE_CONTRACT = false;
 
 const DOCUMENT_ID = 'armd-openapi';
 const MAX_ERRORS_SHOWN = 3;
@@ -118,18 +115,18 @@ export class ApiContract {
     const where = `${method.toUpperCase()} ${url.pathname} ${status}`;
     const { template, operation } = this.operationFor(method, url.pathname);
     if (!operation) {
-      if (REQUIRE_COMPLETE_CONTRACT) this.violation(`${where}: ${template ? 'method' : 'path'} not in the document`);
+      this.violation(`${where}: ${template ? 'method' : 'path'} not in the document`);
       return;
     }
     const answer = operation.responses?.[status] ?? operation.responses?.default;
     if (!answer) {
-      if (REQUIRE_COMPLETE_CONTRACT) this.violation(`${where}: status not in the document for ${template}`);
+      this.violation(`${where}: status not in the document for ${template}`);
       return;
     }
     if (!(response.headers()['content-type'] ?? '').includes('json')) return;
     const schema = answer.content?.['application/json']?.schema;
     if (!schema) {
-      if (REQUIRE_COMPLETE_CONTRACT) this.violation(`${where}: a JSON body the document gives no schema`);
+      this.violation(`${where}: a JSON body the document gives no schema`);
       return;
     }
     let body;
@@ -154,13 +151,13 @@ export class ApiContract {
       return;
     }
     const isTopic = from === 'server' && typeof message.topic === 'string';
-    const name = from === 'client' ? `ws.client.${message.type}` : isTopic ? `ws.${message.topic}` : `ws.${message.type}`;
+    const name = from === 'client' ? `ws.client.${message.type}` : isTopic ? `ws.${message.topic}` : `ws.reply.${message.type}`;
     const schema = this.document.components?.schemas?.[name];
     if (!schema) {
-      if (REQUIRE_COMPLETE_CONTRACT) this.violation(`WebSocket ${from} message: no components.schemas["${name}"]`);
+      this.violation(`WebSocket ${from} message: no components.schemas["${name}"]`);
       return;
     }
     this.checked.frames += 1;
-    this.validate(`WebSocket ${name}`, name, schema, isTopic ? message.data : message);
+    this.validate(`WebSocket ${name}`, name, schema, message);
   }
 }

@@ -97,6 +97,8 @@ const SHAPES = {
   carriedObject: { phase: 'string', fate: 'string', object_id: 'integer|absent', height_mm: 'number|absent' },
   port: { path: 'string', description: 'string' },
   baseline: { baseline_mm: 'number' },
+  modes: { modes: 'array' },
+  mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
   error: { code: 'string', message: 'string', field: 'string|absent' },
 };
 
@@ -252,6 +254,11 @@ export function readCarriedObject(raw, where = 'carried_object') {
 
 export function readPorts(raw, where = 'GET /api/ports') {
   return list(raw, where).map((port, i) => read(port, `${where}[${i}]`, SHAPES.port));
+}
+
+// GET /api/modes: the sort modes, as the server's one table lists them.
+export function readModes(raw, where = 'GET /api/modes') {
+  return list(read(raw, where, SHAPES.modes).modes, `${where}.modes`).map((mode, i) => read(mode, `${where}.modes[${i}]`, SHAPES.mode));
 }
 
 export function readBaseline(raw, where = 'POST /api/calibration/baseline') {

@@ -13,7 +13,7 @@ import { mountWakeArm } from './wake-arm.js';
 import { mountCartesianPanel } from './cartesian-panel.js';
 import { mountIrChart } from './ir-chart.js';
 import { mountArmView, loadArmModel } from './arm-view.js';
-import { mountSortControls } from './sort-controls.js';
+import { mountSortControls, loadModes } from './sort-controls.js';
 import { mountEventLog } from './event-log.js';
 import { mountHistoryTable, loadHistory } from './history-table.js';
 import { mountStatsPanel } from './stats-panel.js';
@@ -21,6 +21,7 @@ import { mountTeachPanel, loadPoses } from './teach-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
+  loadModes();
   loadPoses();
   loadHistory();
 }
@@ -62,6 +63,7 @@ function start() {
   connectStream();
   startLiveState();
   loadArmModel();
+  loadModes();
   loadPoses();
   reloadWhenBack();
 }

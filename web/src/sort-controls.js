@@ -1,10 +1,33 @@
 // Starting and steering a sorting job: the paper's three modes with a count or "until the area
 // stays empty", pause / resume / stop / abort, and the progress of the running job.
 import { $, el } from './dom.js';
+import * as api from './api-client.js';
 import * as store from './store.js';
 import { command } from './command.js';
-import { readJob, ACTIVE_JOB } from './contract.js';
+import { readJob, readModes, ACTIVE_JOB } from './contract.js';
+import { showError } from './notices.js';
 import { refreshControls } from './controls.js';
+
+// The mode pickers of the job form and the history filter, from the server's table: a mode added
+// there appears here without a change to the page.
+function showModes(modes) {
+  const picker = $('#job-mode');
+  const chosen = picker.value || '2';
+  picker.replaceChildren(...modes.map((mode) => el('option', { value: String(mode.number), text: `${mode.number} — ${mode.summary}` })));
+  if (modes.some((mode) => String(mode.number) === chosen)) picker.value = chosen;
+  const filter = $('#filter-mode');
+  const filtered = filter.value;
+  filter.replaceChildren(el('option', { value: '', text: 'any' }), ...modes.map((mode) => el('option', { value: String(mode.number), text: `${mode.number} ${mode.name.replace(/_/g, ' ')}` })));
+  filter.value = filtered;
+}
+
+export async function loadModes() {
+  try {
+    showModes(readModes(await api.get('/api/modes')));
+  } catch (error) {
+    if (error.status !== 0) showError('Load the sort modes', error);
+  }
+}
 
 function jobBody() {
   const body = { mode: Number($('#job-mode').value) };
