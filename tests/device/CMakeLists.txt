@@ -17,5 +17,10 @@ if(DEFINED ARMFW_ELF)
     target_compile_options(armd_device_avr_tests PRIVATE -Wno-mismatched-new-delete)
     add_dependencies(armd_device_avr_tests armfw)
     armd_warnings(armd_device_avr_tests)
-    gtest_discover_tests(armd_device_avr_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "device;sim")
+    # gtest_discover_tests flattens a list among its PROPERTIES (LABELS "device;sim" gave the
+    # label device and a property named sim), so both labels are set once the tests are found.
+    gtest_discover_tests(armd_device_avr_tests DISCOVERY_TIMEOUT 60 TEST_LIST armd_device_avr_tests_found)
+    set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/armd_device_avr_tests_labels.cmake)
+    file(WRITE ${labels_script} "set_tests_properties(\${armd_device_avr_tests_found} PROPERTIES LABELS \"device;sim\")\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endif()
