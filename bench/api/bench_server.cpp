@@ -1,7 +1,8 @@
 // bench_server: armd serve --sim on a free loopback port, measured against the goals of issue 6:
 // /api/status throughput vs nginx on a same-sized file (wrk), IR delivery latency and the
 // server's CPU share with 100 WebSocket clients, the jog command path, resident memory.
-// Every phase has a fixed duration; armd and nginx are stopped before it returns.
+// Every phase has a fixed duration; armd and nginx are stopped before it returns. Exits 1 when a
+// goal is not met (or armd did not start), 2 on any other error.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "armd_process.hpp"
+#include "goal_table.hpp"
 #include "http_rate.hpp"
 #include "jog_latency.hpp"
 #include "ws_clients.hpp"
@@ -44,12 +46,6 @@ double percentile(std::vector<double> v, double q) {
     if (v.empty()) return -1;
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
-
-// A figure without a goal is context for the others: its verdict column stays empty.
-void row(const char* figure, const std::string& value, const char* goal = "", bool met = true) {
-    const char* verdict = *goal == '\0' ? "" : met ? "met" : "NOT";
-    std::printf("| %-44s | %-22s | %-10s | %-4s |\n", figure, value.c_str(), goal, verdict);
 }
 
 std::string fixed(double v, int digits) {
@@ -102,32 +98,30 @@ int run(const Options& o) {
     std::cerr << o.jogs << " continuous jogs...\n";
     const auto jogs = bench::jog_times(armd.port(), armd.token(), o.jogs);
 
-    std::printf("| %-44s | %-22s | %-10s | %-4s |\n", "figure", "measured", "goal", "");
-    std::printf("|%s|%s|%s|%s|\n", std::string(46, '-').c_str(), std::string(24, '-').c_str(), std::string(12, '-').c_str(),
-                std::string(6, '-').c_str());
+    bench::GoalTable t(44, 22, 10);
     const double ratio = armd_rps && nginx_rps ? *armd_rps / *nginx_rps : 0;
-    row("GET /api/status req/s (wrk -t1 -c32)", armd_rps ? fixed(*armd_rps, 0) : "failed");
-    row("nginx, same-size static file, req/s", nginx_rps ? fixed(*nginx_rps, 0) : "failed");
-    row("armd / nginx", fixed(ratio, 2), ">= 0.5", ratio >= 0.5);
-    row("WS clients subscribed to ir", std::to_string(ws.subscribed) + " of " + std::to_string(ws.requested), "all",
+    t.row("GET /api/status req/s (wrk -t1 -c32)", armd_rps ? fixed(*armd_rps, 0) : "failed");
+    t.row("nginx, same-size static file, req/s", nginx_rps ? fixed(*nginx_rps, 0) : "failed");
+    t.row("armd / nginx", fixed(ratio, 2), ">= 0.5", ratio >= 0.5);
+    t.row("WS clients subscribed to ir", std::to_string(ws.subscribed) + " of " + std::to_string(ws.requested), "all",
         ws.subscribed == ws.requested);
-    row("IR messages received (all clients)", std::to_string(ws.latency_ms.size()));
+    t.row("IR messages received (all clients)", std::to_string(ws.latency_ms.size()));
     const double p50 = percentile(ws.latency_ms, 0.5), p99 = percentile(ws.latency_ms, 0.99);
-    row("IR publish -> receive p50 / p99, ms", fixed(p50, 3) + " / " + fixed(p99, 3), "p99 < 5", p99 >= 0 && p99 < 5);
-    row("IR publish -> receive max, ms", fixed(percentile(ws.latency_ms, 1.0), 3));
-    row("CPU, io_context thread, with clients, %", fixed(100 * loaded.main_thread, 1), "< 10", loaded.main_thread < 0.10);
-    row("CPU, whole process (incl. simulator), %", fixed(100 * loaded.process, 1));
-    row("CPU, idle before: thread / process, %", fixed(100 * idle.main_thread, 1) + " / " + fixed(100 * idle.process, 1));
+    t.row("IR publish -> receive p50 / p99, ms", fixed(p50, 3) + " / " + fixed(p99, 3), "p99 < 5", p99 >= 0 && p99 < 5);
+    t.row("IR publish -> receive max, ms", fixed(percentile(ws.latency_ms, 1.0), 3));
+    t.row("CPU, io_context thread, with clients, %", fixed(100 * loaded.main_thread, 1), "< 10", loaded.main_thread < 0.10);
+    t.row("CPU, whole process (incl. simulator), %", fixed(100 * loaded.process, 1));
+    t.row("CPU, idle before: thread / process, %", fixed(100 * idle.main_thread, 1) + " / " + fixed(100 * idle.process, 1));
     const double wire_p99 = jogs ? percentile(jogs->serial_write_ms, 0.99) : -1;
-    row("jog request -> serial write p50, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 0.5), 3) : "failed");
-    row("  p99, ms", jogs ? fixed(wire_p99, 3) : "failed", "< 1", wire_p99 >= 0 && wire_p99 < 1);
-    row("  max, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 1.0), 3) : "failed");
-    row("POST /api/jog/continuous round trip p50, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.5), 3) : "failed");
-    row("  p99, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.99), 3) : "failed");
-    row("  jogs answered 200", jogs ? std::to_string(jogs->round_trip_ms.size()) + " of " + std::to_string(o.jogs) : "0");
-    row("VmRSS after the WS run / VmHWM, MB", fixed(rss_kb / 1024.0, 1) + " / " + fixed(hwm_kb / 1024.0, 1), "< 20",
+    t.row("jog request -> serial write p50, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 0.5), 3) : "failed");
+    t.row("  p99, ms", jogs ? fixed(wire_p99, 3) : "failed", "< 1", wire_p99 >= 0 && wire_p99 < 1);
+    t.row("  max, ms", jogs ? fixed(percentile(jogs->serial_write_ms, 1.0), 3) : "failed");
+    t.row("POST /api/jog/continuous round trip p50, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.5), 3) : "failed");
+    t.row("  p99, ms", jogs ? fixed(percentile(jogs->round_trip_ms, 0.99), 3) : "failed");
+    t.row("  jogs answered 200", jogs ? std::to_string(jogs->round_trip_ms.size()) + " of " + std::to_string(o.jogs) : "0");
+    t.row("VmRSS after the WS run / VmHWM, MB", fixed(rss_kb / 1024.0, 1) + " / " + fixed(hwm_kb / 1024.0, 1), "< 20",
         rss_kb > 0 && rss_kb < 20 * 1024);
-    return 0;
+    return t.failed() ? 1 : 0;
 }
 
 }  // namespace

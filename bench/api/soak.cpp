@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "armd_process.hpp"
+#include "goal_table.hpp"
 #include "http_client.hpp"
 #include "soak_operator.hpp"
 #include "soak_sampler.hpp"
@@ -73,25 +74,6 @@ std::string fixed(double v, int digits) {
 
 std::string of(long a, long b) { return std::to_string(a) + " of " + std::to_string(b); }
 
-// Prints a row; a figure with a goal that is not met makes the run fail.
-class Table {
-public:
-    Table() {
-        std::printf("| %-50s | %-26s | %-8s | %-4s |\n", "figure", "measured", "goal", "");
-        std::printf("|%s|%s|%s|%s|\n", std::string(52, '-').c_str(), std::string(28, '-').c_str(),
-                    std::string(10, '-').c_str(), std::string(6, '-').c_str());
-    }
-    void row(const std::string& figure, const std::string& value, const char* goal = "", bool met = true) {
-        const char* verdict = *goal == '\0' ? "" : met ? "met" : "NOT";
-        std::printf("| %-50s | %-26s | %-8s | %-4s |\n", figure.c_str(), value.c_str(), goal, verdict);
-        failed_ = failed_ || !met;
-    }
-    bool failed() const { return failed_; }
-
-private:
-    bool failed_ = false;
-};
-
 struct Run {
     std::vector<bench::ViewerStats> viewers;
     bench::OperatorResult op;
@@ -110,7 +92,7 @@ int deadman_trips(const std::filesystem::path& log) {
     return trips;
 }
 
-void viewer_rows(Table& t, const std::vector<bench::ViewerStats>& v) {
+void viewer_rows(bench::GoalTable& t, const std::vector<bench::ViewerStats>& v) {
     const auto n = static_cast<long>(v.size());
     const long subscribed = std::ranges::count_if(v, [](auto& s) { return s.subscribed; });
     const long kept = std::ranges::count_if(v, [](auto& s) { return s.subscribed && !s.lost && s.max_gap_s <= kStarvedS; });
@@ -129,7 +111,7 @@ void viewer_rows(Table& t, const std::vector<bench::ViewerStats>& v) {
     t.row("  longest silence of any viewer, s", fixed(worst_gap, 2), "<= 5", worst_gap <= kStarvedS);
 }
 
-void operator_rows(Table& t, const Run& r) {
+void operator_rows(bench::GoalTable& t, const Run& r) {
     const auto& op = r.op;
     t.row("sort jobs (mode 2), one per turn of the arm", std::to_string(op.jobs));
     t.row("jog attempts during a job refused 409 job_running", of(op.probes_refused, op.probes), "all",
@@ -146,7 +128,7 @@ void operator_rows(Table& t, const Run& r) {
     t.row("operator faults (see stderr)", std::to_string(op.faults.size()), "0", op.faults.empty());
 }
 
-void sorting_rows(Table& t, const bench::SortCheck& s) {
+void sorting_rows(bench::GoalTable& t, const bench::SortCheck& s) {
     t.row("objects sorted (rows placed)", std::to_string(s.placed_rows), "> 0", s.placed_rows > 0);
     t.row("  matching the truth: bin, class, height", of(s.matched, s.placed_rows));
     t.row("  rows dropped (missed grasp, retried) / flagged", std::to_string(s.dropped_rows) + " / " + std::to_string(s.flagged_rows));
@@ -155,7 +137,7 @@ void sorting_rows(Table& t, const bench::SortCheck& s) {
 }
 
 // The baseline is the first sample after the warm-up (a third of a run shorter than 3 minutes).
-void memory_rows(Table& t, const std::vector<bench::Sample>& samples, double minutes) {
+void memory_rows(bench::GoalTable& t, const std::vector<bench::Sample>& samples, double minutes) {
     const double warm_s = std::min(std::chrono::duration<double>(kWarmUp).count(), minutes * 60 / 3);
     const auto warm = std::ranges::find_if(samples, [&](auto& s) { return s.t_s >= warm_s; });
     const long first = samples.front().rss_kb, last = samples.back().rss_kb;
@@ -174,7 +156,7 @@ void memory_rows(Table& t, const std::vector<bench::Sample>& samples, double min
 }
 
 bool report(const Run& r) {
-    Table t;
+    bench::GoalTable t(50, 26, 8);
     viewer_rows(t, r.viewers);
     operator_rows(t, r);
     sorting_rows(t, r.sorting);

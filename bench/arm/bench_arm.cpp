@@ -1,5 +1,6 @@
 // Times forward kinematics, our closed-form IK and KDL's Levenberg–Marquardt IK on the same
-// reachable targets, then prints the speed ratio and the accuracy each reached.
+// reachable targets, then prints the speed ratio and the accuracy each reached. Exits 1 when FK
+// misses its goal (< 100 ns of CPU time).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -193,14 +194,17 @@ int main(int argc, char** argv) {
     RecordingReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     const auto& t = reporter.ns_per_iteration;
+    bool met = true;
     if (t.contains("BM_OurIk") && t.contains("BM_KdlLmaIk")) {
         std::printf("IK CPU time: ours %.1f ns, KDL LMA %.1f ns: %.0fx faster\n", t.at("BM_OurIk"),
                     t.at("BM_KdlLmaIk"), t.at("BM_KdlLmaIk") / t.at("BM_OurIk"));
     }
     if (t.contains("BM_GripFrame")) {
-        std::printf("FK (grip frame) CPU time: %.1f ns (goal < 100 ns)\n", t.at("BM_GripFrame"));
+        met = t.at("BM_GripFrame") < 100;
+        std::printf("FK (grip frame) CPU time: %.1f ns (goal < 100 ns: %s)\n", t.at("BM_GripFrame"),
+                    met ? "met" : "NOT met");
     }
     print_accuracy();
     benchmark::Shutdown();
-    return 0;
+    return met ? 0 : 1;
 }

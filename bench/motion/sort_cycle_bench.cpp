@@ -1,7 +1,7 @@
 // The planned time of one sort cycle of the shipped arm (measure pose -> above the object ->
 // descend -> grasp -> retreat -> above the bucket -> drop -> measure pose), power-aware against
 // the paper's one-servo-at-a-time strategy and the speed-only lower bound, at the same speed caps.
-// Goals (issue 5): at most 0.5x one-at-a-time and 1.25x the bound.
+// Goals (issue 5): at most 0.5x one-at-a-time and 1.25x the bound; exits 1 when one is not met.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -118,9 +118,12 @@ int main(int argc, char** argv) {
                 cycle.steps.size(), peak_ma(model, cycle));
     std::printf("             one-at-a-time %.3f s\n", serial_s);
     std::printf("             speed bound   %.3f s\n", bound_s);
-    std::printf("ratio        power-aware / one-at-a-time = %.3f  (goal <= 0.5)\n", aware_s / serial_s);
-    std::printf("             power-aware / speed bound   = %.3f  (goal <= 1.25)\n", aware_s / bound_s);
+    const bool serial_met = aware_s / serial_s <= 0.5, bound_met = aware_s / bound_s <= 1.25;
+    std::printf("ratio        power-aware / one-at-a-time = %.3f  (goal <= 0.5: %s)\n", aware_s / serial_s,
+                serial_met ? "met" : "NOT met");
+    std::printf("             power-aware / speed bound   = %.3f  (goal <= 1.25: %s)\n", aware_s / bound_s,
+                bound_met ? "met" : "NOT met");
     // No plan beats the bound, so this caps what any strategy can reach against one-at-a-time.
     std::printf("             speed bound / one-at-a-time = %.3f\n", bound_s / serial_s);
-    return 0;
+    return serial_met && bound_met ? 0 : 1;
 }

@@ -2,7 +2,8 @@
 // an object's reading to the arm back at the measure pose), mode 2 on config/scenarios/default.json
 // (short and tall objects in turn), beside the same cycle's legs planned the paper's way (one
 // servo at a time) and with every servo at once regardless of the supply (the speed-only lower
-// bound), at the same speed caps. Goals (issue 5): <= 0.5x one-at-a-time, <= 1.25x the bound.
+// bound), at the same speed caps. Goals (issue 5): <= 0.5x one-at-a-time, <= 1.25x the bound;
+// exits 1 when one is not met.
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/io_context.hpp>
 #include <algorithm>
@@ -175,10 +176,12 @@ int main() {
     }
     std::printf("\nall %d objects: simulated %.3f s per object; one-at-a-time %.3f s; bound %.3f s\n", n_total,
                 sim_total / n_total, serial_total / n_total, bound_total / n_total);
-    std::printf("ratio to one-at-a-time %.3f (goal <= 0.5), to the bound %.3f (goal <= 1.25)\n",
-                sim_total / serial_total, sim_total / bound_total);
+    const bool serial_met = sim_total / serial_total <= 0.5, bound_met = sim_total / bound_total <= 1.25;
+    std::printf("ratio to one-at-a-time %.3f (goal <= 0.5: %s), to the bound %.3f (goal <= 1.25: %s)\n",
+                sim_total / serial_total, serial_met ? "met" : "NOT met", sim_total / bound_total,
+                bound_met ? "met" : "NOT met");
     std::printf("each reference includes the same IR readings: %.3f s each (%d samples at %.1f ms)\n", reading_s,
                 m.settle_samples + m.samples, sensor.update_period_s * 1000);
     std::filesystem::remove_all(dir);
-    return 0;
+    return serial_met && bound_met ? 0 : 1;
 }
