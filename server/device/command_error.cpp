@@ -40,7 +40,14 @@ const FirmwareErrorKind& firmware_error_kind(int code) {
 }
 
 Error firmware_error(int code, const std::string& text) {
-    return make_error(std::string(firmware_error_kind(code).code), "error:" + std::to_string(code) + " " + text);
+    const auto& kind = firmware_error_kind(code);
+    return Error{std::string(kind.code), "error:" + std::to_string(code) + " " + text, std::string(kind.field)};
+}
+
+std::vector<std::string> firmware_error_codes() {
+    std::vector<std::string> codes{std::string(unknown_kind.code)};
+    for (const auto& kind : kinds) codes.emplace_back(kind.code);
+    return codes;
 }
 
 std::optional<fw_status> firmware_code(const Error& error) {

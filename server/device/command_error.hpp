@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/result.hpp"
 #include "fw_status.h"
@@ -25,6 +26,9 @@ struct FirmwareErrorKind {
 // The kind of an error:<code> reply; codes the table does not know come out as "firmware_error".
 const FirmwareErrorKind& firmware_error_kind(int code);
 Error firmware_error(int code, const std::string& text);
+// Every API code firmware_error can give, the unknown one's included: what a route that sends
+// lines to the board lists among its errors.
+std::vector<std::string> firmware_error_codes();
 // The firmware's status behind an Error made by firmware_error, if it is one.
 std::optional<fw_status> firmware_code(const Error& error);
 

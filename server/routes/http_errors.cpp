@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include "device/command_error.hpp"
+
 namespace armd::routes {
 namespace {
 
@@ -40,14 +42,12 @@ unsigned status_for(std::string_view code) {
 api::Response domain_error(const Error& error) { return api::error_response(status_for(error.code), error); }
 
 std::vector<api::ErrorSpec> motion_errors() {
-    return {{409, {"motion_running", "job_running"}},
-            {422, {"position_unknown", "link_down", "board_reset", "limp", "joint_limit", "width_out_of_range",
-                   "out_of_reach", "below_table", "singular", "invalid_target", "invalid_argument",
-                   "pulse_out_of_range", "over_budget", "overloaded", "path_deviation", "stopped", "aborted",
-                   "emergency_stop", "interrupted", "fault", "firmware_error", "bad_checksum", "line_too_long",
-                   "unknown_command", "malformed", "channel_out_of_range", "pulse_out_of_limits",
-                   "over_current_budget", "locked", "invalid_setting", "eeprom_write_failed"}},
-            {503, {"timeout"}}};
+    api::ErrorSpec refused{422, {"position_unknown", "link_down", "board_reset", "limp", "joint_limit",
+                                 "width_out_of_range", "out_of_reach", "below_table", "singular", "invalid_target",
+                                 "invalid_argument", "pulse_out_of_range", "over_budget", "overloaded",
+                                 "path_deviation", "stopped", "aborted", "emergency_stop", "interrupted", "fault"}};
+    for (auto& code : device::errors::firmware_error_codes()) refused.codes.push_back(std::move(code));
+    return {{409, {"motion_running", "job_running"}}, std::move(refused), {503, {"timeout"}}};
 }
 
 std::vector<api::ErrorSpec> with(std::vector<api::ErrorSpec> errors, std::initializer_list<api::ErrorSpec> more) {
