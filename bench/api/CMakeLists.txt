@@ -17,8 +17,6 @@ target_link_libraries(armd_soak PRIVATE Boost::headers nlohmann_json::nlohmann_j
 target_compile_definitions(armd_soak PRIVATE
     ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ARMD_BINARY="$<TARGET_FILE:armd>")
-# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
-target_compile_options(armd_soak PRIVATE -Wno-mismatched-new-delete)
 add_dependencies(armd_soak armd)
 armd_warnings(armd_soak)
 

@@ -109,6 +109,15 @@ net::awaitable<Response> run_handler(const Route& route, RequestContext& ctx) {
     co_return error_response(500, "internal", "the server failed to handle this request");
 }
 
+// The declared body, checked field by field into ctx; the 400 naming the field when it is wrong.
+std::optional<Response> parse_body(const Route& route, RequestContext& ctx) {
+    if (!route.meta.body) return std::nullopt;
+    auto body = route.meta.body->parse(ctx.body());
+    if (!body) return error_response(400, body.error());
+    ctx.set_body_fields(std::move(body).value());
+    return std::nullopt;
+}
+
 }  // namespace
 
 net::awaitable<Handled> handle_request(ServerState& state, RequestContext& ctx) {
@@ -130,11 +139,7 @@ net::awaitable<Handled> handle_request(ServerState& state, RequestContext& ctx) 
     if (auto refused = check_lease(state, ctx, route.meta.access)) {
         co_return Handled{std::move(*refused), route.pattern};
     }
-    if (route.meta.body) {
-        auto body = route.meta.body->parse(ctx.body());
-        if (!body) co_return Handled{error_response(400, body.error()), route.pattern};
-        ctx.set_body_fields(std::move(body).value());
-    }
+    if (auto refused = parse_body(route, ctx)) co_return Handled{std::move(*refused), route.pattern};
     ctx.set_params(std::move(match.params));
     // co_await stays out of aggregate initialisers: GCC 12 mis-destroys such temporaries.
     Response response = co_await run_handler(route, ctx);

@@ -13,6 +13,4 @@ target_compile_definitions(armd PRIVATE
     ARMD_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/al5d.json"
     ARMD_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/config/scenarios/default.json"
     ARMD_DEFAULT_WEB_ROOT="${PROJECT_SOURCE_DIR}/web/dist")
-# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
-target_compile_options(armd PRIVATE -Wno-mismatched-new-delete)
 armd_warnings(armd)

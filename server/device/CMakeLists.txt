@@ -31,5 +31,3 @@ target_link_libraries(armd_device
     PUBLIC armd_device_codec armd_arm armd_sensor armd_fw_core Boost::headers Threads::Threads
     PRIVATE PkgConfig::LIBSERIALPORT)
 armd_warnings(armd_device)
-# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
-target_compile_options(armd_device PRIVATE -Wno-mismatched-new-delete)

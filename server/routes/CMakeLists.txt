@@ -28,5 +28,3 @@ target_link_libraries(armd_routes
     PUBLIC armd_api armd_sorting armd_device armd_motion armd_store armd_sensor armd_arm
            armd_common armd_log Boost::headers nlohmann_json::nlohmann_json)
 armd_warnings(armd_routes)
-# GCC 12 misreads Asio's awaitable frame allocator as a new/delete mismatch (GCC bug 109224).
-target_compile_options(armd_routes PRIVATE -Wno-mismatched-new-delete)

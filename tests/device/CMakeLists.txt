@@ -5,7 +5,6 @@ add_executable(armd_device_tests
     link_test.cpp)
 target_link_libraries(armd_device_tests PRIVATE armd_device armd_sim GTest::gtest_main)
 target_compile_definitions(armd_device_tests PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-target_compile_options(armd_device_tests PRIVATE -Wno-mismatched-new-delete)
 armd_warnings(armd_device_tests)
 gtest_discover_tests(armd_device_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS device)
 
@@ -15,7 +14,6 @@ if(DEFINED ARMFW_ELF)
     target_link_libraries(armd_device_avr_tests PRIVATE armd_device armd_sim GTest::gtest_main)
     target_compile_definitions(armd_device_avr_tests PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
                                                             ARMFW_ELF="${ARMFW_ELF}")
-    target_compile_options(armd_device_avr_tests PRIVATE -Wno-mismatched-new-delete)
     add_dependencies(armd_device_avr_tests armfw)
     armd_warnings(armd_device_avr_tests)
     # gtest_discover_tests flattens a list among its PROPERTIES (LABELS "device;sim" gave the

@@ -6,7 +6,6 @@ target_compile_definitions(armd_sorting_stack PUBLIC
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     ARMD_TEST_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 armd_warnings(armd_sorting_stack)
-target_compile_options(armd_sorting_stack PRIVATE -Wno-mismatched-new-delete)
 
 add_executable(armd_sorting_tests
     carried_fate_test.cpp
@@ -17,12 +16,10 @@ add_executable(armd_sorting_tests
     sorting_modes_test.cpp)
 target_link_libraries(armd_sorting_tests PRIVATE armd_sorting_stack GTest::gtest_main)
 armd_warnings(armd_sorting_tests)
-target_compile_options(armd_sorting_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(armd_sorting_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sorting RUN_SERIAL TRUE)
 
 # Faults under a running job (docs/reliability.md): link pulled, board reset, line noise.
 add_executable(armd_job_fault_tests job_faults_test.cpp)
 target_link_libraries(armd_job_fault_tests PRIVATE armd_sorting_stack GTest::gtest_main)
 armd_warnings(armd_job_fault_tests)
-target_compile_options(armd_job_fault_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(armd_job_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults RUN_SERIAL TRUE)
