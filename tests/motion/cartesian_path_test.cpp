@@ -8,8 +8,8 @@
 
 #include "arm/inverse_kinematics.hpp"
 #include "arm/kinematics.hpp"
-#include "motion/cartesian_path.hpp"
 #include "device/move_command.hpp"
+#include "motion/cartesian_path.hpp"
 #include "motion_support.hpp"
 
 namespace armd::motion {
@@ -18,6 +18,7 @@ namespace {
 using testing::neutral_state;
 using testing::shipped_arm;
 using testing::shipped_model;
+using testing::wire_line;
 
 constexpr double kDown = -std::numbers::pi / 2.0;
 

@@ -11,6 +11,7 @@ using testing::deg;
 using testing::neutral_state;
 using testing::shipped_arm;
 using testing::shipped_model;
+using testing::wire_line;
 
 TEST(SpeedCap, IsTheMarginOfTheRatedNoLoadSpeedInMicrosecondsPerSecond) {
     const MotionModel model = shipped_model();

@@ -9,7 +9,7 @@
 #include "arm/config_loader.hpp"
 #include "motion/motion_model.hpp"
 #include "sim/scenario.hpp"
-#include "sorting/job_signal.hpp"
+#include "sorting/cancel_token.hpp"
 
 namespace armd::sorting::testing {
 namespace {
