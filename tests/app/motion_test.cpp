@@ -55,6 +55,7 @@ TEST_F(Motion, ContinuousJogStopsOnceKeepalivesStop) {
     // One motion at a time: no job starts under a running jog.
     ws.send({{"type", "jog_keepalive"}, {"lease_id", lease_}});
     EXPECT_EQ(post("/api/jobs", {{"mode", 1}, {"count", 1}}).code(), "motion_running");
+    ASSERT_TRUE(ws.read_topic("jog_keepalive"));
     // Keepalives over both paths keep it going while the base turns; each WebSocket one is
     // answered with the dead-man's window.
     EXPECT_TRUE(eventually([&] {

@@ -128,7 +128,7 @@ TEST_F(Reconnect, ACalibratedBaselineAndMeasurePoseStayInEffect) {
     }
     EXPECT_TRUE(found) << "no sorted object in the simulator is " << row["height_mm"] << " mm tall: " << truth["objects"];
     // The job ends back at the measure pose: the taught one, as the simulator's servos stand.
-    const auto arm = server_.get("/api/arm").json();
+    const auto arm = server_.get("/api/arm/model").json();
     const auto pulses = joint_pulses(at_measure);
     for (std::size_t i = 0; i < pulses.size(); ++i) {
         const auto channel = arm["joints"][i]["channel"].get<std::size_t>();

@@ -180,8 +180,9 @@ TEST(JobFaults, ABoardResetMidJobInterruptsItAndTheLinkResyncs) {
         std::chrono::seconds(90));
 }
 
-// The cable out while an object is carried: the next job finds it in the jaws, says so once, and
-// places it.
+// The link closed by the host while an object is carried (DTR stays up, so the board keeps
+// holding it, as when armd dies): the next job finds it in the jaws, says so once, and places it.
+// An unplugged cable would not do: the board resets when the port opens again and drops it.
 TEST(JobFaults, AJobThatFindsAnObjectInTheJawsPublishesIt) {
     Stack stack("fault-rounds.json");
     stack.run(
@@ -190,9 +191,9 @@ TEST(JobFaults, AJobThatFindsAnObjectInTheJawsPublishesIt) {
             auto first = stack.service().start_job(kSortForever);
             CO_ASSERT(first.ok());
             co_await stack.until_job([](const JobSnapshot& s) { return s.phase == JobPhase::placing; });
-            set_unplugged(stack, true);
+            stack.device().stop();
             CO_ASSERT((co_await stack.service().wait_until_idle()).has_value());
-            set_unplugged(stack, false);
+            stack.device().start();
             CO_ASSERT((co_await stack.device().wait_ready(5000ms)).ok());
             std::vector<CarriedObjectEvent> seen;
             auto subscription = stack.service().subscribe_carried([&](const CarriedObjectEvent& c) { seen.push_back(c); });
