@@ -136,5 +136,22 @@ TEST_F(Reconnect, ACalibratedBaselineAndMeasurePoseStayInEffect) {
     }
 }
 
+// A clean `armd serve --sim`: the one reset is the board's start when the port first opened (DTR
+// rose), and nothing was lost, resent or refused. A reconnect with DTR held resets nothing and
+// times nothing out; the status report the board was sending as the port closed may arrive cut
+// (one bad_crc), which is why bad_crc is checked at the start only.
+TEST_F(Reconnect, ACleanStartAndAReconnectCountNoFault) {
+    const auto counters = [&] { return server_.get("/api/status").json()["device"]["counters"]; };
+    const auto start = counters();
+    EXPECT_EQ(start["resets"], 1) << start;
+    for (const char* fault : {"timeouts", "resends", "bad_crc", "firmware_errors"})
+        EXPECT_EQ(start[fault], 0) << fault << " in " << start;
+    reconnect();
+    const auto after = counters();
+    EXPECT_EQ(after["resets"], 1) << after;
+    for (const char* fault : {"timeouts", "resends", "firmware_errors"})
+        EXPECT_EQ(after[fault], 0) << fault << " in " << after;
+}
+
 }  // namespace
 }  // namespace armd::app::test
