@@ -5,8 +5,8 @@
 // without waiting on a board. A body must never make a handler throw (a 500) or hang, and every
 // refusal must be JSON naming an error code.
 //
-// Isolation: a fresh appliance (io_context, in-memory store, device, sorting service, manual
-// motion, server state) per input, so nothing one input starts (a job, a jog, a lease) can
+// Isolation: a fresh appliance (io_context, in-memory store, device, sorting service and its
+// motion executor, server state) per input, so nothing one input starts (a job, a jog, a lease) can
 // change how the next one is answered, and every crash reproduces from its input alone.
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/io_context.hpp>
@@ -38,7 +38,6 @@
 #include "arm/config_loader.hpp"
 #include "device/board_settings.hpp"
 #include "motion/motion_model.hpp"
-#include "routes/manual_motion.hpp"
 #include "routes/routes.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_config.hpp"
@@ -102,17 +101,16 @@ struct Appliance {
           device(io.get_executor(), {.settings = device::board_settings_from_arm(c.arm)}, c.arm, c.sensor),
           sorting(io.get_executor(), device, store, c.motion, c.sensor, c.sorting, c.file),
           domain{.executor = io.get_executor(), .arm = c.arm, .motion = c.motion, .sensor = c.sensor,
-                 .store = &store, .device = &device, .sorting = &sorting, .manual = &manual,
+                 .store = &store, .device = &device, .sorting = &sorting, .motion_exec = &sorting.motion(),
                  // The real connect opens whatever port, pty or host the body names.
                  .connect = [](std::string) -> net::awaitable<Status> {
                      co_return make_error("link_refused", "the fuzzer opens no links");
                  },
                  .disconnect = [this]() -> Status {
-                     manual.abort(make_error("link_down", "disconnected by the operator"));
+                     sorting.motion().cancel(make_error("link_down", "disconnected by the operator"));
                      device.stop();
                      return Ok{};
                  }},
-          manual(domain),
           server(io, {}, kToken),
           state(std::make_shared<api::ServerState>(io, api::ServerConfig{}, kToken)) {
         routes::add_routes(server, domain);
@@ -136,7 +134,6 @@ struct Appliance {
     device::Device device;
     sorting::SortingService sorting;
     routes::Domain domain;
-    routes::ManualMotion manual;
     api::Server server;
     std::shared_ptr<api::ServerState> state;
     std::vector<const api::Route*> with_body;
