@@ -13,9 +13,15 @@ namespace {
 
 // Every line command is idempotent: moves and settings name absolute values, H holds where the
 // arm is, Q and VER only read. So a line that got no readable reply can go again whether or not
-// the board ran it; at worst a move is re-timed from where it got to. Three tries is far beyond
-// what one damaged byte in a thousand needs.
-constexpr int kMaxResends = 3;
+// the board ran it; at worst a move is re-timed from where it got to. On a line that damages one
+// byte in a thousand each way, a 40-byte command and its 15-byte reply fail together about one
+// time in ten; a job sends about a thousand lines, so three tries (a failure in 10^4) lost a
+// test job in ten. Seven tries make it one in 10^7 per line.
+constexpr int kMaxResends = 6;
+
+// Ahead of a line sent again: Ctrl-X drops whatever the board holds of the last one, so a lost
+// terminator costs one try, not two (the next line would have been read onto its remains).
+constexpr char kCancelLine = '\x18';
 
 }  // namespace
 
@@ -40,7 +46,8 @@ void DeviceCore::pump_commands() {
 void DeviceCore::send_in_flight() {
     const std::uint16_t seq = next_seq_++;
     in_flight_->seq = seq;
-    write(frame_command(seq, in_flight_->text), false);
+    const std::string line = frame_command(seq, in_flight_->text);
+    write(in_flight_->resends ? kCancelLine + line : line, false);
     reply_timer_.expires_after(options_.command_timeout);
     reply_timer_.async_wait([self = shared_from_this(), seq](boost::system::error_code ec) {
         if (ec || !self->in_flight_ || self->in_flight_->seq != seq) return;

@@ -1,6 +1,7 @@
 #include "sorting/plan_runner.hpp"
 
 #include <array>
+#include <string>
 
 namespace armd::sorting {
 namespace {
@@ -28,6 +29,17 @@ public:
         }
         return true;
     }
+    // "channel 2 (reported moving), channel 3 (no report since its command)": what a timeout names.
+    std::string unfinished(const arm::ChannelSet& channels, const device::DeviceState& s) const {
+        std::string out;
+        for (std::size_t c = 0; c < channels.size(); ++c) {
+            if (!channels[c] || !pending_[c]) continue;
+            if (!out.empty()) out += ", ";
+            out += "channel " + std::to_string(c);
+            out += s.counters.status_reports > issued_at_[c] ? " (reported moving)" : " (no report since its command)";
+        }
+        return out;
+    }
 
 private:
     std::array<bool, arm::kChannelCount> pending_{};
@@ -35,6 +47,8 @@ private:
 };
 
 // A safety net only: several times the plan, plus the link's worst reply and report latency.
+// Time spent getting a line to the board is not the arm's: run_plan moves the deadline on by it,
+// since a line's resends have their own limit and a noisy link must not pass for a stuck servo.
 Clock::time_point deadline_for(const motion::MotionPlan& plan) {
     return Clock::now() + std::chrono::milliseconds(static_cast<long>(plan.duration_s() * 4000)) +
            std::chrono::seconds(5);
@@ -48,7 +62,9 @@ boost::asio::awaitable<Status> wait_channels(device::Device& device, CancelToken
         if (auto fault = device_fault(device.state())) co_return *fault;
         if (tracker.finished(channels)) co_return Ok{};
         if (!co_await token.wait(deadline) && Clock::now() >= deadline)
-            co_return make_error(device::errors::timeout, "a move took far longer than planned");
+            co_return make_error(device::errors::timeout, "a move took far longer than planned: " +
+                                                              tracker.unfinished(channels, device.state()) +
+                                                              " not finished");
     }
 }
 
@@ -79,11 +95,13 @@ boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, Canc
         }
         token.notify();
     });
-    const auto deadline = deadline_for(plan);
+    auto deadline = deadline_for(plan);
     for (const auto& step : plan.steps) {
         if (auto ready = co_await wait_channels(device, token, tracker, step.after, deadline); !ready) co_return ready.error();
+        const auto sending = Clock::now();
         auto sent = co_await device.move(step.targets, std::chrono::milliseconds(step.duration_ms));
         if (!sent) co_return sent.error();
+        deadline += Clock::now() - sending;
         tracker.issued(step.channels(), device.state().counters.status_reports);
     }
     if (auto done = co_await wait_channels(device, token, tracker, plan.channels(), deadline); !done) co_return done.error();
