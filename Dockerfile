@@ -30,7 +30,20 @@ RUN packages=$(cat /opt/armd/debian-packages.txt) \
         && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $packages \
         && rm -rf /var/lib/apt/lists/*; \
     fi
-ENV PATH=/opt/armd/bin:$PATH
-WORKDIR /opt/armd
+# armd runs unprivileged. dialout is the group that owns serial ports on Debian (/dev/ttyUSB*,
+# /dev/ttyACM*); its number, 20, is the same on the Debian or Ubuntu host that lends the port.
+RUN useradd --system --uid 10001 --user-group --groups dialout --home-dir /var/lib/armd \
+        --no-create-home --shell /usr/sbin/nologin armd \
+    && install -d -o armd -g armd -m 0700 /var/lib/armd
+COPY scripts/container-entrypoint /opt/armd/bin/armd-entrypoint
+COPY scripts/container-health /opt/armd/bin/armd-health
+# The history, its token and the arm's config (which teaching and calibration rewrite) live in
+# the volume, so they outlive the container; the shipped config seeds it on the first start.
+ENV PATH=/opt/armd/bin:$PATH XDG_STATE_HOME=/var/lib
+VOLUME /var/lib/armd
+USER armd
+WORKDIR /var/lib/armd
 EXPOSE 8080
-CMD ["armd", "serve", "--sim", "--listen", "0.0.0.0:8080", "--web-root", "/opt/armd/web"]
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 CMD ["armd-health"]
+ENTRYPOINT ["armd-entrypoint"]
+CMD ["armd", "serve", "--sim", "--listen", "0.0.0.0:8080", "--web-root", "/opt/armd/web", "--config", "/var/lib/armd/al5d.json"]

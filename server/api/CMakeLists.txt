@@ -15,6 +15,7 @@ add_library(armd_api STATIC
     listener.cpp
     metrics.cpp
     openapi.cpp
+    host_policy.cpp
     origin_policy.cpp
     path_resolver.cpp
     request_context.cpp

@@ -101,6 +101,12 @@ void add_builtin_routes(ServerState& state) {
                    return json_response(openapi_document(
                        state.router, {.public_reads = state.config.public_reads}));
                }));
+    // For a container's health check or a load balancer: needs no token and says nothing but
+    // that the server is answering; the arm's state is /api/status's.
+    router.add("GET", "/api/health",
+               {.summary = "The server is answering", .access = Access::open,
+                .response_schema = object({{"status", constant("ok")}})},
+               SyncHandler([](RequestContext&) { return json_response({{"status", "ok"}}); }));
     router.add("GET", "/metrics",
                {.summary = "Prometheus text exposition", .access = Access::public_read,
                 .response_schema = string(), .content_type = "text/plain"},

@@ -44,6 +44,9 @@ struct ServerConfig {
     std::filesystem::path web_root;  // empty: no static files
     bool public_reads = false;       // Access::public_read routes need no token
     std::vector<std::string> allowed_origins;  // besides the server's own, e.g. "http://arm.local"
+    // Host names the server answers to besides IP literals and localhost (api/host_policy.hpp):
+    // the machine's own names and each --allow-host.
+    std::vector<std::string> allowed_hosts;
     milliseconds lease_timeout{10'000};        // a lease without activity ends after this
     Limits limits;
     AuthThrottleConfig auth_throttle;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "api/host_policy.hpp"
 #include "api/origin_policy.hpp"
 #include "api/request_pipeline.hpp"
 #include "api/server_state.hpp"
@@ -264,6 +265,12 @@ private:
         if (target.substr(0, target.find('?')) != "/ws") {
             Response missing = error_response(404, "not_found", "WebSocket is at /ws");
             co_await answer_and_close(missing);
+            co_return;
+        }
+        if (const auto host = req.find(http::field::host);
+            host != req.end() && !host_allowed(host->value(), state_->config.allowed_hosts)) {
+            Response refused = error_response(421, "unknown_host", "WebSocket to an unknown Host refused");
+            co_await answer_and_close(refused);
             co_return;
         }
         const auto origin = req.find(http::field::origin);

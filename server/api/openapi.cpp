@@ -27,6 +27,7 @@ std::map<unsigned, std::set<std::string>> pipeline_errors(const Route& route) {
     }
     // A token is checked whenever one is presented, so a wrong one is refused on every route.
     out[401].insert("unauthorized");
+    out[421].insert("unknown_host");
     out[429].insert("too_many_requests");
     if (is_state_changing(route.method)) out[403].insert("forbidden_origin");
     if (route.meta.access == Access::control) {

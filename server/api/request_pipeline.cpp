@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/api_token.hpp"
+#include "api/host_policy.hpp"
 #include "api/origin_policy.hpp"
 #include "api/server_state.hpp"
 #include "common/log.hpp"
@@ -118,9 +119,17 @@ std::optional<Response> parse_body(const Route& route, RequestContext& ctx) {
     return std::nullopt;
 }
 
+Response unknown_host(std::string_view host) {
+    return error_response(421, "unknown_host",
+                          "this server does not answer to the name \"" + std::string(host) +
+                              "\"; start it with --allow-host for that name");
+}
+
 }  // namespace
 
 net::awaitable<Handled> handle_request(ServerState& state, RequestContext& ctx) {
+    if (const auto host = ctx.header("host"); !host_allowed(host, state.config.allowed_hosts))
+        co_return Handled{unknown_host(*host), "unknown_host"};
     auto match = state.router.match(ctx.method(), ctx.path());
     if (!match.route) {
         const bool is_static = match.allowed.empty() && !ctx.path().starts_with("/api/");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <unistd.h>
 
 #include "api/api_token.hpp"
 #include "app/page_address.hpp"
@@ -15,6 +16,17 @@ using boost::asio::awaitable;
 
 namespace {
 
+// What a browser on the LAN calls this machine: its host name, and the name mDNS gives it.
+std::vector<std::string> machine_names() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return {};
+    std::string host(name);
+    std::vector<std::string> names{host};
+    if (const auto dot = host.find('.'); dot != std::string::npos) names.push_back(host.substr(0, dot));
+    names.push_back(names.back() + ".local");
+    return names;
+}
+
 api::ServerConfig server_config(const ServeOptions& o) {
     api::ServerConfig config;
     config.address = o.address;
@@ -22,6 +34,8 @@ api::ServerConfig server_config(const ServeOptions& o) {
     config.web_root = o.web_root;
     config.public_reads = o.public_reads;
     config.allowed_origins = o.allowed_origins;
+    config.allowed_hosts = machine_names();
+    config.allowed_hosts.insert(config.allowed_hosts.end(), o.allowed_hosts.begin(), o.allowed_hosts.end());
     return config;
 }
 

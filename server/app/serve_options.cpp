@@ -24,6 +24,8 @@ const char* const kServeUsage =
     "  --token-file PATH      the API token (default <db>.token; created 0600 on first start)\n"
     "  --public-reads         reads need no token\n"
     "  --allow-origin ORIGIN  another Origin allowed to send commands (repeatable)\n"
+    "  --allow-host NAME      another name the server answers to (repeatable; IP addresses,\n"
+    "                         localhost and this machine's name need none)\n"
     "  --log-level LEVEL      debug, info, warn or error (default info)\n";
 
 namespace {
@@ -78,6 +80,7 @@ const std::map<std::string_view, Setter>& valued() {
         {"--config", path(&ServeOptions::config)},
         {"--token-file", path(&ServeOptions::token_file)},
         {"--allow-origin", [](ServeOptions& o, std::string_view v) { o.allowed_origins.emplace_back(v); return Status(Ok{}); }},
+        {"--allow-host", [](ServeOptions& o, std::string_view v) { o.allowed_hosts.emplace_back(v); return Status(Ok{}); }},
         {"--log-level", log_level},
     };
     return kValued;

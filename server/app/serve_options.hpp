@@ -24,6 +24,7 @@ struct ServeOptions {
     std::filesystem::path token_file;
     bool public_reads = false;
     std::vector<std::string> allowed_origins;
+    std::vector<std::string> allowed_hosts;  // --allow-host, besides the machine's own names
     log::Level log_level = log::Level::info;
     bool help = false;
 };

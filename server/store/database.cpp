@@ -1,6 +1,9 @@
 #include "store/database.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace armd::store {
 
@@ -8,6 +11,24 @@ namespace {
 
 Error sqlite_error(sqlite3* db, std::string_view context) {
     return make_error("db_error", std::string(context) + ": " + sqlite3_errmsg(db));
+}
+
+// The history says what the cell sorted and when: its owner's business. SQLite would create the
+// file 0644 (less the umask) and gives its -wal and -shm files the database's own mode, so the
+// file is made 0600 before SQLite opens it; one left readable to others by an older armd, and
+// its companions, are narrowed to the owner. A file this process cannot open is left for SQLite
+// to report.
+void owner_only(const std::string& path) {
+    if (path.empty() || path == ":memory:" || path.starts_with("file:")) return;
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && (st.st_mode & 077) != 0) ::fchmod(fd, st.st_mode & 0700);
+    ::close(fd);
+    for (const char* suffix : {"-wal", "-shm"}) {
+        const std::string companion = path + suffix;
+        if (::stat(companion.c_str(), &st) == 0 && (st.st_mode & 077) != 0) ::chmod(companion.c_str(), st.st_mode & 0700);
+    }
 }
 
 }  // namespace
@@ -84,6 +105,7 @@ void Database::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 Database::Database(sqlite3* db) : db_(db) {}
 
 Result<Database> Database::open(const std::string& path) {
+    owner_only(path);
     sqlite3* raw = nullptr;
     const int rc = sqlite3_open_v2(path.c_str(), &raw,
                                    SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);

@@ -163,14 +163,15 @@ struct WsClient::Impl {
 WsClient::WsClient() : impl_(std::make_unique<Impl>()) {}
 WsClient::~WsClient() = default;
 
-int WsClient::connect(std::uint16_t port, const std::optional<std::string>& origin) {
+int WsClient::connect(std::uint16_t port, const std::optional<std::string>& origin,
+                      const std::optional<std::string>& host) {
     impl_->ws.next_layer().connect(loopback(port));
     impl_->ws.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
         if (origin) req.set(http::field::origin, *origin);
     }));
     websocket::response_type response;
     boost::system::error_code ec;
-    impl_->ws.handshake(response, "127.0.0.1:" + std::to_string(port), "/ws", ec);
+    impl_->ws.handshake(response, host.value_or("127.0.0.1:" + std::to_string(port)), "/ws", ec);
     return static_cast<int>(response.result_int());
 }
 

@@ -53,8 +53,10 @@ class WsClient {
 public:
     WsClient();
     ~WsClient();
-    // Handshake on /ws; returns the HTTP status of the answer (101 on success).
-    int connect(std::uint16_t port, const std::optional<std::string>& origin = std::nullopt);
+    // Handshake on /ws; returns the HTTP status of the answer (101 on success). The Host is
+    // 127.0.0.1:<port> unless `host` names another.
+    int connect(std::uint16_t port, const std::optional<std::string>& origin = std::nullopt,
+                const std::optional<std::string>& host = std::nullopt);
     void send(const nlohmann::json& message);
     void send_text(const std::string& text);
     // The next message, or nullopt on close/error/deadline (then see close_code()).

@@ -62,13 +62,13 @@ TEST(Http, HandlerExceptionIs500) {
 TEST(Http, KeepAliveAndPipelinedRequestsAnswerInOrder) {
     TestServer ts;
     RawConnection conn(ts.port());
-    conn.send("GET /api/echo/1 HTTP/1.1\r\nHost: x\r\nX-Api-Key: " + std::string(kToken) +
-              "\r\n\r\nGET /api/echo/2 HTTP/1.1\r\nHost: x\r\nX-Api-Key: " + kToken +
-              "\r\n\r\nGET /api/nothing HTTP/1.1\r\nHost: x\r\n\r\n");
+    conn.send("GET /api/echo/1 HTTP/1.1\r\nHost: localhost\r\nX-Api-Key: " + std::string(kToken) +
+              "\r\n\r\nGET /api/echo/2 HTTP/1.1\r\nHost: localhost\r\nX-Api-Key: " + kToken +
+              "\r\n\r\nGET /api/nothing HTTP/1.1\r\nHost: localhost\r\n\r\n");
     EXPECT_EQ(conn.read_reply().json()["id"], "1");
     EXPECT_EQ(conn.read_reply().json()["id"], "2");
     EXPECT_EQ(conn.read_reply().status, 404);
-    conn.send("GET /api/echo/3 HTTP/1.1\r\nHost: x\r\nX-Api-Key: " + std::string(kToken) + "\r\n\r\n");
+    conn.send("GET /api/echo/3 HTTP/1.1\r\nHost: localhost\r\nX-Api-Key: " + std::string(kToken) + "\r\n\r\n");
     EXPECT_EQ(conn.read_reply().json()["id"], "3");
 }
 
@@ -114,7 +114,7 @@ TEST(Limits, MalformedRequestsAre400) {
     TestServer ts;
     for (const std::string garbage : {"GARBAGE\r\n\r\n", "GET / HTTP/9.9\r\n\r\n",
                                       "GET / HTTP/1.1\r\nBad Header\r\n\r\n",
-                                      "POST /api/echo HTTP/1.1\r\nHost: x\r\nContent-Length: zz\r\n\r\n"}) {
+                                      "POST /api/echo HTTP/1.1\r\nHost: localhost\r\nContent-Length: zz\r\n\r\n"}) {
         RawConnection conn(ts.port());
         conn.send(garbage);
         auto reply = conn.read_reply();
@@ -126,7 +126,7 @@ TEST(Limits, MalformedRequestsAre400) {
 TEST(Limits, SlowAndIdleClientsAreClosed) {
     TestServer ts;  // read timeout 300 ms, idle 2 s
     RawConnection slow(ts.port());
-    slow.send("GET /api/echo/1 HTTP/1.1\r\nHost: x\r\n");
+    slow.send("GET /api/echo/1 HTTP/1.1\r\nHost: localhost\r\n");
     EXPECT_TRUE(slow.closed_within(5s));
     RawConnection idle(ts.port());
     EXPECT_TRUE(idle.closed_within(10s));
@@ -139,7 +139,7 @@ TEST(Limits, ConnectionLimitAnswers503) {
     std::vector<std::unique_ptr<RawConnection>> held;
     for (int i = 0; i < 3; ++i) {
         held.push_back(std::make_unique<RawConnection>(ts.port()));
-        held.back()->send("GET /api/throw HTTP/1.1\r\nHost: x\r\n\r\n");
+        held.back()->send("GET /api/throw HTTP/1.1\r\nHost: localhost\r\n\r\n");
         ASSERT_EQ(held.back()->read_reply().status, 500);  // accepted and being served
     }
     auto refused = http_request(ts.port(), "GET", "/api/echo/1", kAuth);
@@ -175,7 +175,7 @@ protected:
     }
     HttpReply raw_get(const std::string& target) {
         RawConnection conn(server_->port());
-        conn.send("GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+        conn.send("GET " + target + " HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
         return conn.read_reply();
     }
     fs::path base_;
@@ -206,7 +206,7 @@ TEST_F(StaticFilesOverHttp, EtagRevalidatesWith304AndHeadHasNoBody) {
     EXPECT_TRUE(again.body.empty());
     EXPECT_EQ(http_request(server_->port(), "GET", "/index.html", {{"If-None-Match", "\"x\""}}).status, 200);
     RawConnection conn(server_->port());
-    conn.send("HEAD /index.html HTTP/1.1\r\nHost: x\r\n\r\nGET /style.css HTTP/1.1\r\nHost: x\r\n\r\n");
+    conn.send("HEAD /index.html HTTP/1.1\r\nHost: localhost\r\n\r\nGET /style.css HTTP/1.1\r\nHost: localhost\r\n\r\n");
     HttpReply head = conn.read_reply(5s, /*to_head=*/true);
     EXPECT_EQ(head.status, 200);
     EXPECT_EQ(head.header("content-length"), std::to_string(first.body.size()));

@@ -1,6 +1,7 @@
 // Auth, Origin and the control lease over real sockets.
 #include <gtest/gtest.h>
 
+#include "api/host_policy.hpp"
 #include "test_client.hpp"
 #include "test_server.hpp"
 
@@ -51,6 +52,9 @@ TEST(Auth, PublicReadsOpenOnlyReadRoutes) {
     TestServer closed;
     EXPECT_EQ(http_request(closed.port(), "GET", "/api/echo/1").status, 401);
     EXPECT_EQ(http_request(closed.port(), "GET", "/api/openapi.json").status, 200);
+    const auto health = http_request(closed.port(), "GET", "/api/health");
+    EXPECT_EQ(health.status, 200);
+    EXPECT_EQ(health.json(), nlohmann::json({{"status", "ok"}}));
 }
 
 TEST(Auth, RepeatedBadTokensAreSlowedThenRefusedPerAddress) {
@@ -113,6 +117,53 @@ TEST(Origin, ForeignOriginRefusedOnStateChangingRequests) {
     EXPECT_EQ(ws_foreign.connect(ts.port(), "http://evil.example"), 403);
     WsClient ws_own;
     EXPECT_EQ(ws_own.connect(ts.port(), own), 101);
+}
+
+TEST(HostPolicy, NamesTheServerAnswersTo) {
+    const std::vector<std::string> names{"arm-cell-3", "Arm.Example.Org"};
+    struct Case {
+        std::optional<std::string_view> host;
+        bool allowed;
+    };
+    const std::vector<Case> cases{
+        {std::nullopt, true},          {"", true},
+        {"127.0.0.1:8080", true},      {"10.1.2.3", true},
+        {"[::1]:8080", true},          {"[fe80::1]", true},
+        {"localhost", true},           {"LOCALHOST:8080", true},
+        {"localhost.", true},          {"cell.localhost:80", true},
+        {"arm-cell-3:8080", true},     {"arm.example.org", true},
+        {"evil.example", false},       {"evil.example:8080", false},
+        {"arm-cell-3.evil.example", false}, {"localhost.evil.example", false},
+        {"127.0.0.1.evil.example", false},  {"[not-an-address]:80", false},
+        {"[::1", false},               {"arm-cell-3:80x", false},
+    };
+    for (const auto& c : cases) {
+        EXPECT_EQ(host_allowed(c.host, names), c.allowed) << (c.host ? std::string(*c.host) : "(none)");
+    }
+}
+
+// DNS rebinding: a page on evil.example whose name now resolves to 127.0.0.1 reaches the server
+// with Host: evil.example, on every kind of request, the public reads and the page included.
+TEST(HostPolicy, AnUnknownHostIsRefusedBeforeRouting) {
+    ServerConfig config = test_config();
+    config.public_reads = true;
+    config.allowed_hosts = {"arm.local"};
+    TestServer ts(config);
+    const Headers evil{{"Host", "evil.example"}};
+    for (const auto& [method, target] : std::vector<std::pair<std::string, std::string>>{
+             {"GET", "/api/echo/1"}, {"GET", "/"}, {"GET", "/api/nowhere"}, {"POST", "/api/estop"}}) {
+        auto reply = http_request(ts.port(), method, target, evil);
+        EXPECT_EQ(reply.status, 421) << method << " " << target;
+        EXPECT_EQ(reply.error_code(), "unknown_host") << method << " " << target;
+    }
+    EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1").status, 200);
+    EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1", {{"Host", "arm.local:8080"}}).status, 200);
+    EXPECT_EQ(http_request(ts.port(), "GET", "/api/echo/1", {{"Host", "localhost"}}).status, 200);
+
+    WsClient ws_evil;
+    EXPECT_EQ(ws_evil.connect(ts.port(), std::nullopt, "evil.example"), 421);
+    WsClient ws_named;
+    EXPECT_EQ(ws_named.connect(ts.port(), std::nullopt, "arm.local"), 101);
 }
 
 std::string take_lease(std::uint16_t port, const std::string& holder) {

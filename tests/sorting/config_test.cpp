@@ -1,6 +1,8 @@
 // The "poses" and "sorting" sections: validation that names the field, and saving that leaves
 // every other section of the shared config file byte for byte as it was.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -116,6 +118,48 @@ TEST(SortingConfig, SaveRewritesOnlyItsSectionsAndLoadsBack) {
     EXPECT_TRUE(read(file).starts_with(arm_text));
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1)
         << "the temporary file is gone";
+    std::filesystem::remove_all(dir);
+}
+
+// Teaching runs as whoever runs armd, often root: the config keeps its operator's mode and owner.
+TEST(SortingConfig, SaveKeepsTheFilesModeAndOwner) {
+    const auto dir = std::filesystem::temp_directory_path() / ("armd-sorting-mode-" + std::to_string(std::random_device{}()));
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "al5d.json";
+    std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    ASSERT_EQ(::chmod(file.c_str(), 0640), 0);
+    // As root, an owner other than the process; otherwise the process's own, which must stay too.
+    const uid_t owner = ::geteuid() == 0 ? 4242 : ::geteuid();
+    const gid_t group = ::geteuid() == 0 ? 4343 : ::getegid();
+    ASSERT_EQ(::chown(file.c_str(), owner, group), 0);
+    auto config = load_sorting_config(file, shipped_arm()).value();
+    config.settings.thresholds.baseline_m = 0.1301;
+    ASSERT_TRUE(save_sorting_config(file, config).ok());
+    struct stat st {};
+    ASSERT_EQ(::stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0640u);
+    EXPECT_EQ(st.st_uid, owner);
+    EXPECT_EQ(st.st_gid, group);
+    EXPECT_NEAR(load_sorting_config(file, shipped_arm())->settings.thresholds.baseline_m, 0.1301, 1e-9);
+    std::filesystem::remove_all(dir);
+}
+
+// A temporary file that cannot be made (a folder in its place, which stops root too): a clear
+// error, and the config as it was.
+TEST(SortingConfig, ASaveThatCannotWriteLeavesTheConfigWhole) {
+    const auto dir = std::filesystem::temp_directory_path() / ("armd-sorting-ro-" + std::to_string(std::random_device{}()));
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "al5d.json";
+    std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    const std::string before = read(file);
+    std::filesystem::create_directory(file.string() + ".tmp" + std::to_string(::getpid()));
+    auto config = load_sorting_config(file, shipped_arm()).value();
+    config.settings.thresholds.baseline_m = 0.1301;
+    const auto saved = save_sorting_config(file, config);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_EQ(saved.error().code, "config_unwritable");
+    EXPECT_NE(saved.error().message.find(dir.string()), std::string::npos) << saved.error().message;
+    EXPECT_EQ(read(file), before);
     std::filesystem::remove_all(dir);
 }
 

@@ -1,5 +1,7 @@
 // The WAL is checkpointed off the writer's path: commits never run a checkpoint themselves, and the
 // background one brings the database file up to date once writing pauses.
+#include <sys/stat.h>
+
 #include <thread>
 
 #include "store_fixture.hpp"
@@ -43,6 +45,31 @@ TEST_F(WalTest, CommitsNeverCheckpointAndTheBackgroundOneCatchesUp) {
     ASSERT_TRUE(check.ok());
     ASSERT_TRUE(check->step().value());
     EXPECT_EQ(check->column_text(0), "ok");
+}
+
+mode_t mode_of(const std::string& path) {
+    struct stat st {};
+    EXPECT_EQ(::stat(path.c_str(), &st), 0) << path;
+    return st.st_mode & 07777;
+}
+
+// Whatever the umask says, the history and its WAL and shared-memory files are the owner's alone;
+// a database an older armd left readable by others is narrowed at the next open.
+TEST_F(WalTest, TheDatabaseAndItsCompanionsAreReadableByTheirOwnerOnly) {
+    const mode_t umask_before = ::umask(022);
+    {
+        Store store = open_store();
+        const Job job = start_job(store);
+        ASSERT_TRUE(store.record_object(object_of(job, 1, 50)).ok());
+        for (const char* suffix : {"", "-wal", "-shm"}) EXPECT_EQ(mode_of(path_ + suffix), 0600u) << suffix;
+    }
+    ASSERT_EQ(::chmod(path_.c_str(), 0644), 0);
+    {
+        Store store = open_store();
+        EXPECT_EQ(mode_of(path_), 0600u);
+        EXPECT_EQ(pragma_int(store, "SELECT count(*) FROM objects"), 1);
+    }
+    ::umask(umask_before);
 }
 
 TEST_F(WalTest, AnInMemoryStoreHasNoCheckpointer) {
