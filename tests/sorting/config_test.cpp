@@ -94,11 +94,23 @@ TEST(JsonSections, RefusesWhatIsNotAnObject) {
     EXPECT_EQ(replace_section("{\"arm\": ", "poses", {}).error().code, "config_syntax");
 }
 
+// The shipped config, copied into a fresh folder of its own that goes with the object.
+struct ConfigCopy {
+    ConfigCopy()
+        : dir(std::filesystem::temp_directory_path() / ("armd-sorting-config-" + std::to_string(std::random_device{}()))),
+          file(dir / "al5d.json") {
+        std::filesystem::create_directories(dir);
+        std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    }
+    ~ConfigCopy() { std::filesystem::remove_all(dir); }
+    std::filesystem::path dir;
+    std::filesystem::path file;
+};
+
 TEST(SortingConfig, SaveRewritesOnlyItsSectionsAndLoadsBack) {
-    const auto dir = std::filesystem::temp_directory_path() / ("armd-sorting-config-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "al5d.json";
-    std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    const ConfigCopy copy;
+    const auto& dir = copy.dir;
+    const auto& file = copy.file;
     const auto arm = shipped_arm();
     auto config = load_sorting_config(file, arm).value();
     config.settings.thresholds.baseline_m = 0.1372;
@@ -118,15 +130,12 @@ TEST(SortingConfig, SaveRewritesOnlyItsSectionsAndLoadsBack) {
     EXPECT_TRUE(read(file).starts_with(arm_text));
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1)
         << "the temporary file is gone";
-    std::filesystem::remove_all(dir);
 }
 
 // Teaching runs as whoever runs armd, often root: the config keeps its operator's mode and owner.
 TEST(SortingConfig, SaveKeepsTheFilesModeAndOwner) {
-    const auto dir = std::filesystem::temp_directory_path() / ("armd-sorting-mode-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "al5d.json";
-    std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    const ConfigCopy copy;
+    const auto& file = copy.file;
     ASSERT_EQ(::chmod(file.c_str(), 0640), 0);
     // As root, an owner other than the process; otherwise the process's own, which must stay too.
     const uid_t owner = ::geteuid() == 0 ? 4242 : ::geteuid();
@@ -141,16 +150,14 @@ TEST(SortingConfig, SaveKeepsTheFilesModeAndOwner) {
     EXPECT_EQ(st.st_uid, owner);
     EXPECT_EQ(st.st_gid, group);
     EXPECT_NEAR(load_sorting_config(file, shipped_arm())->settings.thresholds.baseline_m, 0.1301, 1e-9);
-    std::filesystem::remove_all(dir);
 }
 
 // A temporary file that cannot be made (a folder in its place, which stops root too): a clear
 // error, and the config as it was.
 TEST(SortingConfig, ASaveThatCannotWriteLeavesTheConfigWhole) {
-    const auto dir = std::filesystem::temp_directory_path() / ("armd-sorting-ro-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "al5d.json";
-    std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", file);
+    const ConfigCopy copy;
+    const auto& dir = copy.dir;
+    const auto& file = copy.file;
     const std::string before = read(file);
     std::filesystem::create_directory(file.string() + ".tmp" + std::to_string(::getpid()));
     auto config = load_sorting_config(file, shipped_arm()).value();
@@ -160,7 +167,6 @@ TEST(SortingConfig, ASaveThatCannotWriteLeavesTheConfigWhole) {
     EXPECT_EQ(saved.error().code, "config_unwritable");
     EXPECT_NE(saved.error().message.find(dir.string()), std::string::npos) << saved.error().message;
     EXPECT_EQ(read(file), before);
-    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
