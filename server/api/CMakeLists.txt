@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # rest (routing, auth, lease, hub, static files, metrics) is plain C++ so route code stays quick
 # to build.
 add_library(armd_api STATIC
+    admission.cpp
     api_token.cpp
     auth_throttle.cpp
     body_spec.cpp

@@ -14,14 +14,30 @@ using std::chrono::milliseconds;
 struct Limits {
     std::size_t max_header_bytes = 8 * 1024;  // beyond: 431
     std::size_t max_body_bytes = 64 * 1024;   // beyond: 413
-    // A request whose first byte arrived must be complete within this (slow-loris guard).
-    milliseconds read_timeout{10'000};
-    // A keep-alive connection with no request in flight is closed after this.
-    milliseconds idle_timeout{60'000};
+    // Slow-loris guard: a new connection's first request, and a later request once its first
+    // byte arrived, must have sent its whole header within this. A browser sends the header in
+    // one piece right after connecting, so a few seconds are generous.
+    milliseconds header_timeout{5'000};
+    // Once the header is in, the body (at most max_body_bytes) must follow within this.
+    milliseconds body_timeout{10'000};
+    // A kept-alive connection with no request in flight is closed after this. The page polls
+    // /api/status every 3 s (every 1 s without its stream) and renews its lease every 5 s, so its
+    // connections stay busy well inside it; a browser reopens one it finds closed.
+    milliseconds idle_timeout{15'000};
     milliseconds write_timeout{10'000};
-    std::size_t max_connections = 256;  // HTTP and WebSocket together (a few hundred viewers); beyond: 503
+    // HTTP and WebSocket together (a few hundred viewers). At the limit a newcomer takes the slot
+    // of a connection that has not authenticated (or an idle one that has); if none can give way
+    // it is closed unanswered. Docs: docs/server.md "Connections".
+    std::size_t max_connections = 256;
+    // Connections that have not (yet) presented the token, per peer address: an address can hold
+    // only this many before its own oldest gives way. Authenticated ones count only against
+    // max_connections, so many viewers behind one address (localhost, a proxy) are fine.
+    std::size_t max_anonymous_per_peer = 32;
     std::size_t ws_max_message_bytes = 16 * 1024;
     milliseconds ws_auth_timeout{5'000};  // the first WS message must authenticate within this
+    // A WebSocket silent for half of this is pinged; one that sends nothing at all, not even the
+    // pong, for the whole of it is cut off (Beast's idle timeout with keep-alive pings).
+    milliseconds ws_idle_timeout{20'000};
     std::size_t ws_event_queue = 256;     // queued event frames per client before it is dropped
     // How long a dropped or stopped WS client gets to complete the close handshake.
     milliseconds ws_close_timeout{2'000};

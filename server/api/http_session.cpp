@@ -73,17 +73,14 @@ BeastResponse to_beast(Response&& res, unsigned version, bool keep_alive, bool h
 
 class HttpSession : public Session, public std::enable_shared_from_this<HttpSession> {
 public:
-    HttpSession(std::shared_ptr<ServerState> state, net::ip::tcp::socket socket)
-        : state_(std::move(state)), stream_(std::move(socket)) {
-        boost::system::error_code ec;
-        client_address_ = stream_.socket().remote_endpoint(ec).address().to_string();
-    }
+    HttpSession(std::shared_ptr<ServerState> state, net::ip::tcp::socket socket, std::string peer)
+        : state_(std::move(state)), stream_(std::move(socket)), client_address_(std::move(peer)) {}
 
     ~HttpSession() override { state_->remove_session(id_); }
 
-    void begin(bool over_limit) {
-        id_ = state_->add_session(shared_from_this());
-        net::co_spawn(stream_.get_executor(), run(shared_from_this(), over_limit), net::detached);
+    void begin() {
+        id_ = state_->add_session(shared_from_this(), client_address_);
+        net::co_spawn(stream_.get_executor(), serve(shared_from_this()), net::detached);
     }
 
     // Idle or mid-read: drop now. Handling: finish the response, then close.
@@ -92,51 +89,70 @@ public:
         if (!handling_) stream_.cancel();
     }
 
-private:
-    static net::awaitable<void> run(std::shared_ptr<HttpSession> self, bool over_limit) {
-        if (over_limit) {
-            co_await self->refuse_over_limit();
-        } else {
-            co_await self->serve();
+    // A connection proves itself by the token on a request, and the lease holder's by the lease
+    // id its latest request carried, as long as that id still holds the lease.
+    Standing standing() override {
+        if (!lease_id_.empty() &&
+            state_->lease.check(lease_id_, ControlLease::Clock::now()) == ControlLease::Verdict::granted) {
+            return Standing::kept;
         }
+        if (handling_) return authenticated_ ? Standing::kept : Standing::anonymous_busy;
+        return authenticated_ ? Standing::idle : Standing::anonymous;
     }
 
-    net::awaitable<void> serve() {
-        for (;;) {
-            const bool arrived = co_await wait_for_request();
+    void displace() override {
+        stop_requested_ = true;
+        stream_.close();
+    }
+
+private:
+    static net::awaitable<void> serve(std::shared_ptr<HttpSession> self) {
+        for (bool first = true;; first = false) {
+            const bool arrived = co_await self->wait_for_request(first);
             if (!arrived) co_return;
             http::request_parser<http::string_body> parser;
-            const bool complete = co_await read_request(parser);
+            const bool complete = co_await self->read_request(parser, first);
             if (!complete) co_return;
             BeastRequest req = parser.release();
             if (beast::websocket::is_upgrade(req)) {
-                co_await upgrade(std::move(req));
+                co_await self->upgrade(std::move(req));
                 co_return;
             }
-            const bool keep_alive = co_await respond(std::move(req));
+            const bool keep_alive = co_await self->respond(std::move(req));
             if (!keep_alive) {
-                co_await drain_and_close();
+                co_await self->drain_and_close();
                 co_return;
             }
         }
     }
 
-    // Between requests the idle timeout applies; once a byte arrives the read timeout does.
-    net::awaitable<bool> wait_for_request() {
+    // A new connection has header_timeout from its accept for its whole first header; between
+    // later requests the idle timeout applies until a byte arrives.
+    net::awaitable<bool> wait_for_request(bool first) {
+        const auto& limits = state_->config.limits;
+        if (first) stream_.expires_after(limits.header_timeout);
         if (buffer_.size() > 0) co_return !stop_requested_;
-        stream_.expires_after(state_->config.limits.idle_timeout);
+        if (!first) stream_.expires_after(limits.idle_timeout);
         auto [ec, n] = co_await stream_.async_read_some(buffer_.prepare(kReadChunk), use_tuple);
+        if (ec == beast::error::timeout) state_->count_close(first ? CloseReason::header_timeout : CloseReason::idle_timeout);
         if (ec) co_return false;
         buffer_.commit(n);
         co_return !stop_requested_;
     }
 
-    net::awaitable<bool> read_request(http::request_parser<http::string_body>& parser) {
+    net::awaitable<bool> read_request(http::request_parser<http::string_body>& parser, bool first) {
         const auto& limits = state_->config.limits;
         parser.header_limit(static_cast<std::uint32_t>(limits.max_header_bytes));
         parser.body_limit(limits.max_body_bytes);
-        stream_.expires_after(limits.read_timeout);
-        auto [ec, n] = co_await http::async_read(stream_, buffer_, parser, use_tuple);
+        if (!first) stream_.expires_after(limits.header_timeout);
+        auto [ec, n] = co_await http::async_read_header(stream_, buffer_, parser, use_tuple);
+        if (ec == beast::error::timeout) state_->count_close(CloseReason::header_timeout);
+        if (!ec && !parser.is_done()) {
+            stream_.expires_after(limits.body_timeout);
+            auto [body_ec, m] = co_await http::async_read(stream_, buffer_, parser, use_tuple);
+            if (body_ec == beast::error::timeout) state_->count_close(CloseReason::body_timeout);
+            ec = body_ec;
+        }
         if (!ec) co_return true;
         std::optional<Response> answer = read_error_answer(ec);
         if (answer) co_await answer_and_close(*answer);
@@ -165,6 +181,8 @@ private:
         // GCC 12 mis-destroys temporaries in full-expressions containing co_await, so every
         // co_await here stands alone in a declaration.
         Handled handled = co_await handle_request(*state_, ctx);
+        authenticated_ = authenticated_ || ctx.authenticated();
+        if (ctx.lease_id()) lease_id_ = *ctx.lease_id();
         count(ctx.method(), handled);
         const bool keep_alive = client_keep_alive && !stop_requested_ && !state_->stopping;
         if (handled.response.chunks) {
@@ -248,17 +266,6 @@ private:
         stream_.close();
     }
 
-    net::awaitable<void> refuse_over_limit() {
-        http::request_parser<http::string_body> parser;
-        const bool arrived = co_await wait_for_request();
-        if (!arrived) co_return;
-        const bool complete = co_await read_request(parser);
-        if (!complete) co_return;
-        Response refusal =
-            error_response(503, "unavailable", "too many connections; try again later");
-        co_await answer_and_close(refusal);
-    }
-
     net::awaitable<void> upgrade(BeastRequest&& req) {
         const std::string_view target = req.target();
         if (target.substr(0, target.find('?')) != "/ws") {
@@ -275,6 +282,9 @@ private:
             co_await answer_and_close(refused);
             co_return;
         }
+        // The WebSocket session takes the slot over: this one leaves the table before its
+        // stream moves, so nobody shuts down or displaces a moved-from stream.
+        state_->remove_session(id_);
         start_websocket_session(state_, std::move(stream_), std::move(req), client_address_);
     }
 
@@ -282,16 +292,18 @@ private:
     beast::tcp_stream stream_;
     beast::flat_buffer buffer_;
     std::string client_address_;
+    std::string lease_id_;  // the latest valid X-Lease-Id a request here carried
     std::uint64_t id_ = 0;
     bool handling_ = false;
+    bool authenticated_ = false;
     bool stop_requested_ = false;
 };
 
 }  // namespace
 
 void start_http_session(const std::shared_ptr<ServerState>& state, net::ip::tcp::socket socket,
-                        bool over_limit) {
-    std::make_shared<HttpSession>(state, std::move(socket))->begin(over_limit);
+                        std::string peer) {
+    std::make_shared<HttpSession>(state, std::move(socket), std::move(peer))->begin();
 }
 
 }  // namespace armd::api

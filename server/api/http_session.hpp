@@ -2,14 +2,15 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include <memory>
+#include <string>
 
 namespace armd::api {
 
 struct ServerState;
 
-// Serves one connection: keep-alive requests in order (pipelined ones wait in the read buffer),
-// a WebSocket upgrade on /ws, or, when `over_limit`, a single 503 before closing.
+// Serves one admitted connection from `peer`: keep-alive requests in order (pipelined ones wait
+// in the read buffer), or a WebSocket upgrade on /ws.
 void start_http_session(const std::shared_ptr<ServerState>& state,
-                        boost::asio::ip::tcp::socket socket, bool over_limit);
+                        boost::asio::ip::tcp::socket socket, std::string peer);
 
 }  // namespace armd::api

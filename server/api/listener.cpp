@@ -5,6 +5,8 @@
 #include <boost/asio/detached.hpp>
 #include <boost/asio/use_awaitable.hpp>
 
+#include <string>
+
 #include "api/http_session.hpp"
 #include "api/server_state.hpp"
 #include "common/log.hpp"
@@ -33,8 +35,15 @@ net::awaitable<void> accept_loop(std::shared_ptr<ServerState> state) {
             co_await backoff.async_wait(net::as_tuple(net::use_awaitable));
             continue;
         }
-        const bool over_limit = state->session_count() >= state->config.limits.max_connections;
-        start_http_session(state, std::move(socket), over_limit);
+        boost::system::error_code peer_ec;
+        std::string peer = socket.remote_endpoint(peer_ec).address().to_string();
+        // A peer already gone, or one nobody can make room for: closed unanswered, and the loop
+        // goes on accepting (a listener that pauses at the limit locks everyone out).
+        if (peer_ec || !state->admit(peer)) {
+            socket.close(peer_ec);
+            continue;
+        }
+        start_http_session(state, std::move(socket), std::move(peer));
     }
 }
 

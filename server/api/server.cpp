@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <utility>
+
 #include "api/builtin_routes.hpp"
 #include "api/listener.hpp"
 #include "api/server_state.hpp"
@@ -9,6 +12,22 @@
 namespace armd::api {
 
 using Clock = ControlLease::Clock;
+
+namespace {
+
+constexpr std::array kCloseReasons{
+    std::pair{CloseReason::displaced_peer, "displaced_peer"},
+    std::pair{CloseReason::displaced_global, "displaced_global"},
+    std::pair{CloseReason::refused_peer, "refused_peer"},
+    std::pair{CloseReason::refused_full, "refused_full"},
+    std::pair{CloseReason::header_timeout, "header_timeout"},
+    std::pair{CloseReason::body_timeout, "body_timeout"},
+    std::pair{CloseReason::idle_timeout, "idle_timeout"},
+    std::pair{CloseReason::ws_auth_timeout, "ws_auth_timeout"},
+    std::pair{CloseReason::ws_idle_timeout, "ws_idle_timeout"},
+};
+
+}  // namespace
 
 ServerState::ServerState(boost::asio::io_context& io_context, ServerConfig server_config,
                          std::string api_token)
@@ -20,23 +39,44 @@ ServerState::ServerState(boost::asio::io_context& io_context, ServerConfig serve
       lease_timer(io_context),
       connections(metrics.gauge("armd_http_connections", "Open HTTP and WebSocket connections")),
       ws_clients(metrics.gauge("armd_ws_clients", "Open WebSocket sessions")) {
+    for (const auto& [reason, name] : kCloseReasons) {
+        closed_.push_back(&metrics.counter("armd_connections_closed_total",
+                                           "Connections the server ended early, by reason",
+                                           {{"reason", name}}));
+    }
     hub.add_topic("lease", TopicKind::event);
     lease.on_change([this](const std::optional<ControlLease::Holder>&) {
         (void)hub.publish("lease", lease_json());
     });
 }
 
-std::uint64_t ServerState::add_session(const std::shared_ptr<Session>& session) {
-    const std::uint64_t id = next_session_id_++;
-    sessions_.emplace(id, session);
-    connections.set(static_cast<double>(sessions_.size()));
+bool ServerState::admit(const std::string& peer) {
+    const auto verdict = admission_.admit(peer, config.limits);
+    connections.set(static_cast<double>(admission_.size()));
+    switch (verdict) {
+        case Admission::Verdict::admitted: return true;
+        case Admission::Verdict::displaced_peer: count_close(CloseReason::displaced_peer); return true;
+        case Admission::Verdict::displaced_global: count_close(CloseReason::displaced_global); return true;
+        case Admission::Verdict::refused_peer: count_close(CloseReason::refused_peer); return false;
+        case Admission::Verdict::refused_full: count_close(CloseReason::refused_full); return false;
+    }
+    return false;
+}
+
+void ServerState::count_close(CloseReason reason) {
+    closed_[static_cast<std::size_t>(reason)]->inc();
+}
+
+std::uint64_t ServerState::add_session(const std::shared_ptr<Session>& session, std::string peer) {
+    const std::uint64_t id = admission_.add(session, std::move(peer));
+    connections.set(static_cast<double>(admission_.size()));
     return id;
 }
 
 void ServerState::remove_session(std::uint64_t id) {
-    sessions_.erase(id);
+    admission_.remove(id);
     ws_authenticated.erase(id);
-    connections.set(static_cast<double>(sessions_.size()));
+    connections.set(static_cast<double>(admission_.size()));
 }
 
 nlohmann::json ServerState::lease_json() {
@@ -105,10 +145,7 @@ void Server::stop() {
     if (state_->acceptor) state_->acceptor->close(ec);
     state_->lease_timer.cancel();
     // Copied: a session may remove itself while being shut down.
-    const auto sessions = state_->sessions_;
-    for (const auto& [id, weak] : sessions) {
-        if (auto session = weak.lock()) session->shutdown();
-    }
+    for (const auto& session : state_->admission_.sessions()) session->shutdown();
 }
 
 nlohmann::json Server::lease_state() const { return state_->lease_json(); }

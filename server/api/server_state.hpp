@@ -11,7 +11,9 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "api/admission.hpp"
 #include "api/auth_throttle.hpp"
 #include "api/config.hpp"
 #include "api/control_lease.hpp"
@@ -23,19 +25,28 @@
 
 namespace armd::api {
 
-// A connection the server can ask to wind down on stop().
-class Session {
-public:
-    virtual ~Session() = default;
-    virtual void shutdown() = 0;
+// Why the server ended a connection early, counted in armd_connections_closed_total{reason}.
+enum class CloseReason {
+    displaced_peer,    // its address's cap of unauthenticated connections, for a newcomer
+    displaced_global,  // max_connections, for a newcomer
+    refused_peer,      // a newcomer over its address's cap, nothing of that address could give way
+    refused_full,      // a newcomer at max_connections, nothing could give way
+    header_timeout,
+    body_timeout,
+    idle_timeout,
+    ws_auth_timeout,
+    ws_idle_timeout,  // no pong, nothing at all, for ws_idle_timeout
 };
 
 struct ServerState : std::enable_shared_from_this<ServerState> {
     ServerState(boost::asio::io_context& io, ServerConfig config, std::string api_token);
 
-    std::uint64_t add_session(const std::shared_ptr<Session>& session);
+    // For a newcomer from `peer`: false if it must be closed unserved.
+    bool admit(const std::string& peer);
+    std::uint64_t add_session(const std::shared_ptr<Session>& session, std::string peer);
     void remove_session(std::uint64_t id);
-    std::size_t session_count() const { return sessions_.size(); }
+    std::size_t session_count() const { return admission_.size(); }
+    void count_close(CloseReason reason);
     // Re-arms the expiry timer so a timed-out lease is noticed (and published) on time.
     void watch_lease();
     nlohmann::json lease_json();
@@ -59,8 +70,8 @@ struct ServerState : std::enable_shared_from_this<ServerState> {
     Gauge& ws_clients;
 
 private:
-    std::map<std::uint64_t, std::weak_ptr<Session>> sessions_;
-    std::uint64_t next_session_id_ = 1;
+    Admission admission_;
+    std::vector<Counter*> closed_;  // by CloseReason
 
     friend class Server;
 };

@@ -43,7 +43,7 @@ public:
     }
 
     void begin(http::request<http::string_body> upgrade) {
-        id_ = state_->add_session(shared_from_this());
+        id_ = state_->add_session(shared_from_this(), client_address_);
         state_->ws_clients.add(1);
         std::weak_ptr<WsSession> weak = weak_from_this();
         outbox_ = std::make_shared<Outbox>(
@@ -62,6 +62,14 @@ public:
         request_close(websocket::close_code::going_away, "server shutting down");
     }
 
+    // Until it presents the token a WebSocket is anyone's; a read-only session (public reads)
+    // stays so. The lease can only be bound to a token session.
+    Standing standing() override { return with_token_ ? Standing::kept : Standing::anonymous; }
+
+    // No close handshake: the slot is the newcomer's now, and the reader and the writer end on
+    // the closed socket.
+    void displace() override { beast::get_lowest_layer(ws_).close(); }
+
 private:
     static net::awaitable<void> run(std::shared_ptr<WsSession> self,
                                     http::request<http::string_body> upgrade) {
@@ -76,9 +84,17 @@ private:
     }
 
     net::awaitable<bool> accept(http::request<http::string_body> upgrade) {
+        const auto& limits = state_->config.limits;
         beast::get_lowest_layer(ws_).expires_never();
-        ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-        ws_.read_message_max(state_->config.limits.ws_max_message_bytes);
+        // Beast pings a peer silent for half the idle timeout and closes the socket when nothing
+        // at all, the pong included, has arrived for the whole of it. The handshake timeout also
+        // bounds the closing handshake.
+        websocket::stream_base::timeout timeouts;
+        timeouts.handshake_timeout = limits.ws_close_timeout;
+        timeouts.idle_timeout = limits.ws_idle_timeout;
+        timeouts.keep_alive_pings = true;
+        ws_.set_option(timeouts);
+        ws_.read_message_max(limits.ws_max_message_bytes);
         auto [ec] = co_await ws_.async_accept(upgrade, use_tuple);
         if (ec) co_return false;
         state_->hub.attach(outbox_);
@@ -91,6 +107,7 @@ private:
         auth_timer_.async_wait([weak = weak_from_this()](boost::system::error_code ec) {
             auto self = weak.lock();
             if (ec || !self || self->authed_) return;
+            self->state_->count_close(CloseReason::ws_auth_timeout);
             self->request_close(websocket::close_code::policy_error, "authenticate first");
         });
     }
@@ -99,6 +116,7 @@ private:
         beast::flat_buffer buffer;
         for (;;) {
             auto [ec, n] = co_await ws_.async_read(buffer, use_tuple);
+            if (ec == beast::error::timeout) state_->count_close(CloseReason::ws_idle_timeout);
             if (ec) co_return;
             if (!ws_.got_text()) {
                 request_close(websocket::close_code::unknown_data, "text frames only");

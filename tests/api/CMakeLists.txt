@@ -1,5 +1,6 @@
 # One binary; the Beast client code lives in test_client.cpp only, so the test files compile fast.
 add_executable(armd_api_tests
+    test_admission.cpp
     test_body_spec.cpp
     test_client.cpp
     test_server.cpp

@@ -75,7 +75,10 @@ struct RawConnection::Impl {
     beast::flat_buffer buffer;
 };
 
-RawConnection::RawConnection(std::uint16_t port) : impl_(std::make_unique<Impl>()) {
+RawConnection::RawConnection(std::uint16_t port, const std::string& bind_address)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->socket.open(tcp::v4());
+    impl_->socket.bind({net::ip::make_address(bind_address), 0});
     impl_->socket.connect(loopback(port));
 }
 

@@ -35,7 +35,8 @@ HttpReply http_request(std::uint16_t port, const std::string& method, const std:
 // A TCP connection for hand-written bytes: traversal targets, pipelining, slow clients.
 class RawConnection {
 public:
-    explicit RawConnection(std::uint16_t port);
+    // From `bind_address` (any of 127/8 is loopback on Linux), so tests can be several peers.
+    explicit RawConnection(std::uint16_t port, const std::string& bind_address = "127.0.0.1");
     ~RawConnection();
     void send(const std::string& bytes);
     // Parses one response off the connection; status 0 if none arrived in time. A response to

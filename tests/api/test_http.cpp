@@ -124,34 +124,14 @@ TEST(Limits, MalformedRequestsAre400) {
 }
 
 TEST(Limits, SlowAndIdleClientsAreClosed) {
-    TestServer ts;  // read timeout 300 ms, idle 2 s
+    TestServer ts;  // header timeout 300 ms, idle 2 s
     RawConnection slow(ts.port());
     slow.send("GET /api/echo/1 HTTP/1.1\r\nHost: x\r\n");
     EXPECT_TRUE(slow.closed_within(5s));
     RawConnection idle(ts.port());
+    idle.send("GET /api/throw HTTP/1.1\r\nHost: x\r\n\r\n");
+    ASSERT_EQ(idle.read_reply().status, 500);
     EXPECT_TRUE(idle.closed_within(10s));
-}
-
-TEST(Limits, ConnectionLimitAnswers503) {
-    ServerConfig config = test_config();
-    config.limits.max_connections = 3;
-    TestServer ts(config);
-    std::vector<std::unique_ptr<RawConnection>> held;
-    for (int i = 0; i < 3; ++i) {
-        held.push_back(std::make_unique<RawConnection>(ts.port()));
-        held.back()->send("GET /api/throw HTTP/1.1\r\nHost: x\r\n\r\n");
-        ASSERT_EQ(held.back()->read_reply().status, 500);  // accepted and being served
-    }
-    auto refused = http_request(ts.port(), "GET", "/api/echo/1", kAuth);
-    EXPECT_EQ(refused.status, 503);
-    EXPECT_EQ(refused.error_code(), "unavailable");
-    held.pop_back();
-    const auto deadline = std::chrono::steady_clock::now() + 10s;
-    int status = 0;
-    while (status != 200 && std::chrono::steady_clock::now() < deadline) {
-        status = http_request(ts.port(), "GET", "/api/echo/1", kAuth).status;
-    }
-    EXPECT_EQ(status, 200);
 }
 
 class StaticFilesOverHttp : public ::testing::Test {

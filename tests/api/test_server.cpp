@@ -15,7 +15,8 @@ ServerConfig test_config() {
     ServerConfig config;
     config.port = 0;
     config.lease_timeout = std::chrono::milliseconds(400);
-    config.limits.read_timeout = std::chrono::milliseconds(300);
+    config.limits.header_timeout = std::chrono::milliseconds(300);
+    config.limits.body_timeout = std::chrono::milliseconds(300);
     config.limits.idle_timeout = std::chrono::milliseconds(2000);
     config.limits.ws_auth_timeout = std::chrono::milliseconds(300);
     config.limits.ws_close_timeout = std::chrono::milliseconds(300);
