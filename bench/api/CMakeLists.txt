@@ -28,3 +28,18 @@ target_compile_definitions(bench_csv_export PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>")
 add_dependencies(bench_csv_export armd)
 armd_warnings(bench_csv_export)
+
+# bench_flood: issue 15's connection flood from ten loopback addresses while an operator jogs and
+# presses the emergency stop, and a reloaded page stops the arm too.
+add_executable(bench_flood bench_flood.cpp http_client.cpp ws_clients.cpp armd_process.cpp)
+target_link_libraries(bench_flood PRIVATE Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(bench_flood PRIVATE
+    ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARMD_BINARY="$<TARGET_FILE:armd>")
+add_dependencies(bench_flood armd)
+armd_warnings(bench_flood)
+# The smoke run: a scaled-down flood, still from several addresses and more than the old limit
+# (256, at which every newcomer got 503) from one, well under a minute on 2 cores.
+add_test(NAME bench.flood_smoke
+    COMMAND bench_flood --idle 560 --peers 2 --slowloris 60 --ws-silent 20 --ws-flood 4 --rounds 20 --warmup-s 2)
+set_tests_properties(bench.flood_smoke PROPERTIES LABELS bench TIMEOUT 120 RUN_SERIAL TRUE)

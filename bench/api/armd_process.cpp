@@ -58,6 +58,10 @@ fs::path make_temp_dir() {
                                      "--scenario", given.scenario.string(),
                                      "--time-factor", std::to_string(given.time_factor),
                                      "--log-level", given.log_level};
+    if (!given.web_root.empty()) {
+        args.push_back("--web-root");
+        args.push_back(given.web_root.string());
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -28,6 +28,8 @@ struct ArmdArgs {
     std::string log_level = "warn";
     // The history database; empty: a fresh one in the temp directory. The token file stays there.
     std::filesystem::path db;
+    // The page's directory (--web-root); empty: armd's default.
+    std::filesystem::path web_root;
     // SIGTERM to armd when the bench dies without its destructors (killed, not thrown out of).
     bool end_with_bench = false;
 };

@@ -42,7 +42,7 @@ HttpReply HttpClient::send(http::verb verb, const std::string& target, const std
     if (!connected()) return reply;
     http::request<http::string_body> req{verb, target, 11};
     req.set(http::field::host, "127.0.0.1:" + std::to_string(port_));
-    req.set("X-Api-Key", token_);
+    if (!token_.empty()) req.set("X-Api-Key", token_);
     if (!lease_.empty()) req.set("X-Lease-Id", lease_);
     if (verb != http::verb::get) {
         req.set(http::field::content_type, "application/json");
@@ -56,6 +56,7 @@ HttpReply HttpClient::send(http::verb verb, const std::string& target, const std
     reply.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     reply.status = static_cast<int>(res.result_int());
     reply.body = nlohmann::json::parse(res.body(), nullptr, false);
+    reply.text = std::move(res.body());
     if (!res.keep_alive()) stream_.reset();
     return reply;
 }

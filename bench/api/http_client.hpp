@@ -17,6 +17,7 @@ namespace bench {
 struct HttpReply {
     int status = 0;        // 0: no answer (connect, write or read failed or timed out)
     nlohmann::json body;   // discarded when the body is not JSON
+    std::string text;      // the body as sent
     double ms = 0;         // request written to answer read
 
     std::string error_code() const;  // body.error.code, else ""
@@ -29,6 +30,8 @@ public:
     HttpReply get(const std::string& target);
     HttpReply post(const std::string& target, const nlohmann::json& body = nlohmann::json::object());
     void set_lease(std::string lease_id) { lease_ = std::move(lease_id); }
+    // An empty token sends none, as a browser loading the page does.
+    void set_token(std::string token) { token_ = std::move(token); }
 
 private:
     HttpReply send(boost::beast::http::verb verb, const std::string& target, const std::string& body);
