@@ -23,9 +23,27 @@ Error listen_error(const ServerState& state, const boost::system::error_code& ec
                                            ec.message());
 }
 
+// A peer already gone, or one nobody can make room for: closed unanswered, and the loop goes on
+// accepting (a listener that pauses at the limit locks everyone out).
+void take(const std::shared_ptr<ServerState>& state, tcp::socket socket) {
+    boost::system::error_code ec;
+    std::string peer = socket.remote_endpoint(ec).address().to_string();
+    if (ec || !state->admit(peer)) {
+        socket.close(ec);
+        return;
+    }
+    start_http_session(state, std::move(socket), std::move(peer));
+}
+
+// Under a flood the kernel's queue is long and a page's new connection waits behind every one
+// queued before it: each wake-up takes up to this many more that are already waiting, without a
+// round trip through the scheduler for each, yet leaves the other sessions their turn.
+constexpr int kAcceptBatch = 16;
+
 net::awaitable<void> accept_loop(std::shared_ptr<ServerState> state) {
     // A failing accept (out of file descriptors) must not spin the one thread.
     net::steady_timer backoff(state->io);
+    state->acceptor->non_blocking(true);
     while (state->acceptor->is_open()) {
         auto [ec, socket] = co_await state->acceptor->async_accept(net::as_tuple(net::use_awaitable));
         if (ec) {
@@ -35,15 +53,12 @@ net::awaitable<void> accept_loop(std::shared_ptr<ServerState> state) {
             co_await backoff.async_wait(net::as_tuple(net::use_awaitable));
             continue;
         }
-        boost::system::error_code peer_ec;
-        std::string peer = socket.remote_endpoint(peer_ec).address().to_string();
-        // A peer already gone, or one nobody can make room for: closed unanswered, and the loop
-        // goes on accepting (a listener that pauses at the limit locks everyone out).
-        if (peer_ec || !state->admit(peer)) {
-            socket.close(peer_ec);
-            continue;
+        take(state, std::move(socket));
+        for (int more = 0; more < kAcceptBatch; ++more) {
+            tcp::socket next(state->io);
+            if (state->acceptor->accept(next, ec); ec) break;
+            take(state, std::move(next));
         }
-        start_http_session(state, std::move(socket), std::move(peer));
     }
 }
 
