@@ -12,11 +12,11 @@ bool counts_against_peer(Standing standing) {
 
 }  // namespace
 
-Admission::Verdict Admission::admit(const std::string& peer, const Limits& limits) {
+Admission::Verdict Admission::admit(const std::string& peer, const Limits& limits, Clock::time_point now) {
     std::size_t anonymous_here = 0;
     std::optional<std::uint64_t> oldest_here;
     for (const auto& [id, entry] : entries_) {
-        if (entry.peer != peer) continue;
+        if (entry.peer != peer || now - entry.since < limits.anonymous_grace) continue;
         const auto session = entry.session.lock();
         if (!session) continue;
         const Standing standing = session->standing();
@@ -72,9 +72,9 @@ void Admission::displace(std::uint64_t id) {
     if (session) session->displace();
 }
 
-std::uint64_t Admission::add(const std::shared_ptr<Session>& session, std::string peer) {
+std::uint64_t Admission::add(const std::shared_ptr<Session>& session, std::string peer, Clock::time_point now) {
     const std::uint64_t id = next_id_++;
-    entries_.emplace(id, Entry{session, std::move(peer)});
+    entries_.emplace(id, Entry{session, std::move(peer), now});
     return id;
 }
 

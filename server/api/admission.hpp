@@ -1,11 +1,12 @@
 #pragma once
 // Internal: who gets a connection slot (docs/server.md "Connections"). An address may hold only
-// so many connections that have not presented the token; at the cap its own oldest such one gives
-// way to its newcomer. At the global limit the newcomer takes the slot of the oldest
+// so many connections that have not presented the token (counting those older than a grace
+// period); at the cap its own oldest such one gives way to its newcomer. At the global limit the newcomer takes the slot of the oldest
 // unauthenticated connection of the address holding most of them, else of the oldest idle
 // authenticated one; the lease holder's connections, token WebSockets and requests being handled
 // never give way. Accepting never stops: a newcomer nobody can make room for is closed at once.
 // Beast-free bookkeeping over the Session interface.
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -38,12 +39,13 @@ public:
 
 class Admission {
 public:
+    using Clock = std::chrono::steady_clock;
     enum class Verdict { admitted, displaced_peer, displaced_global, refused_peer, refused_full };
 
     // Makes room for a newcomer from `peer`, displacing one connection if a limit is reached.
     // A refused newcomer must be closed; an admitted one is then added.
-    Verdict admit(const std::string& peer, const Limits& limits);
-    std::uint64_t add(const std::shared_ptr<Session>& session, std::string peer);
+    Verdict admit(const std::string& peer, const Limits& limits, Clock::time_point now);
+    std::uint64_t add(const std::shared_ptr<Session>& session, std::string peer, Clock::time_point now);
     // Idempotent: a displaced session leaves at once and again when it ends.
     void remove(std::uint64_t id);
     std::size_t size() const { return entries_.size(); }
@@ -53,6 +55,7 @@ private:
     struct Entry {
         std::weak_ptr<Session> session;
         std::string peer;
+        Clock::time_point since;
     };
 
     std::optional<std::uint64_t> global_victim();

@@ -33,6 +33,10 @@ struct Limits {
     // only this many before its own oldest gives way. Authenticated ones count only against
     // max_connections, so many viewers behind one address (localhost, a proxy) are fine.
     std::size_t max_anonymous_per_peer = 32;
+    // An anonymous connection this young does not count against its address yet: two hundred
+    // viewers behind one address reconnecting at once (after a restart) each authenticate within
+    // milliseconds, and meanwhile a burst from one address is held by max_connections.
+    milliseconds anonymous_grace{1'000};
     std::size_t ws_max_message_bytes = 16 * 1024;
     milliseconds ws_auth_timeout{5'000};  // the first WS message must authenticate within this
     // A WebSocket silent for half of this is pinged; one that sends nothing at all, not even the

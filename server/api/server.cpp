@@ -51,7 +51,7 @@ ServerState::ServerState(boost::asio::io_context& io_context, ServerConfig serve
 }
 
 bool ServerState::admit(const std::string& peer) {
-    const auto verdict = admission_.admit(peer, config.limits);
+    const auto verdict = admission_.admit(peer, config.limits, Clock::now());
     connections.set(static_cast<double>(admission_.size()));
     switch (verdict) {
         case Admission::Verdict::admitted: return true;
@@ -68,7 +68,7 @@ void ServerState::count_close(CloseReason reason) {
 }
 
 std::uint64_t ServerState::add_session(const std::shared_ptr<Session>& session, std::string peer) {
-    const std::uint64_t id = admission_.add(session, std::move(peer));
+    const std::uint64_t id = admission_.add(session, std::move(peer), Clock::now());
     connections.set(static_cast<double>(admission_.size()));
     return id;
 }

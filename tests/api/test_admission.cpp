@@ -39,11 +39,13 @@ double closed_count(TestServer& ts, const std::string& reason) {
     return std::regex_search(text, match, line) ? std::stod(match[1]) : -1;
 }
 
-// Long timeouts so that only the limits under test close anything.
+// Long timeouts so that only the limits under test close anything; every anonymous connection
+// counts against its address from its accept on.
 ServerConfig patient_config() {
     ServerConfig config = test_config();
     config.limits.header_timeout = 30s;
     config.limits.idle_timeout = 30s;
+    config.limits.anonymous_grace = std::chrono::milliseconds(0);
     return config;
 }
 
@@ -80,6 +82,18 @@ TEST(Admission, AuthenticatedConnectionsDoNotCountAgainstTheirAddress) {
         ASSERT_TRUE(served_anonymously(*held.back()));
     }
     for (auto& conn : held) EXPECT_EQ(ask(*conn, "/api/echo/1", kKeyHeader).status, 200);
+    EXPECT_EQ(closed_count(ts, "displaced_peer"), 0);
+}
+
+TEST(Admission, ManyConnectingAtOnceFromOneAddressAreAllLetIn) {
+    ServerConfig config = test_config();
+    config.limits.max_anonymous_per_peer = 2;
+    config.limits.anonymous_grace = std::chrono::minutes(1);
+    config.limits.header_timeout = 30s;
+    TestServer ts(config);
+    std::vector<std::unique_ptr<RawConnection>> storm;
+    for (int i = 0; i < 6; ++i) storm.push_back(std::make_unique<RawConnection>(ts.port(), "127.0.0.2"));
+    for (auto& conn : storm) EXPECT_EQ(ask(*conn, "/api/echo/1", kKeyHeader).status, 200);
     EXPECT_EQ(closed_count(ts, "displaced_peer"), 0);
 }
 
