@@ -208,9 +208,9 @@ Run soak(const Options& o, bench::ArmdProcess& armd) {
 
 int run(const Options& o) {
     // Each viewer is a connection; so are the operator's and the check's: 256 in all.
-    if (o.viewers > 250) std::cerr << "note: armd accepts 256 connections in all; some viewers will be refused\n";
+    if (o.viewers > 250) std::cerr << "note: armd holds 256 connections in all; some viewers will be refused\n";
     bench::ArmdProcess armd(o.armd, {.scenario = o.scenario, .time_factor = o.time_factor, .log_level = "info",
-                                     .db = {}, .end_with_bench = true});
+                                     .db = {}, .web_root = {}, .end_with_bench = true});
     if (!armd.wait_ready(30)) {
         std::cerr << "armd did not start; see its log in " << armd.dir() << "\n";
         return 2;
