@@ -126,24 +126,38 @@ Result<std::int64_t> count_rows(Database& db, const ObjectFilter& filter) {
 
 std::int64_t height_bin_of(double height_mm) { return to_bin(std::floor(height_mm)); }
 
-Result<std::int64_t> take_rank(Database& db, const Cell& cell, std::int64_t time_us) {
+Result<CellPlace> take_place(Database& db, const Cell& cell, std::int64_t time_us, double height_mm) {
     const std::vector<SqlValue> key{std::int64_t{cell.mode},
                                     std::string(to_string(cell.height_class)),
                                     std::string(to_string(cell.outcome)), cell.height_bin,
                                     time_us};
     constexpr std::string_view in_cell =
         " WHERE mode = ? AND class = ? AND outcome = ? AND height_bin = ?";
-    auto before = single_value(db,
-                               "SELECT coalesce((SELECT cell_rank FROM objects" +
-                                   std::string(in_cell) +
-                                   " AND time_us <= ? ORDER BY time_us DESC, cell_rank DESC"
-                                   " LIMIT 1), 0)",
-                               key);
-    if (!before) return before;
-    auto later = db.cached("UPDATE objects SET cell_rank = cell_rank + 1" + std::string(in_cell) +
-                           " AND time_us > ?");
+    CellPlace place;
+    {
+        // Reset (as the handle goes) before the update below writes the rows it read.
+        auto before = db.cached("SELECT cell_rank, cell_height_sum, cell_height_sq_sum FROM objects" +
+                                std::string(in_cell) +
+                                " AND time_us <= ? ORDER BY time_us DESC, cell_rank DESC LIMIT 1");
+        if (!before) return before.error();
+        if (auto status = (*before)->bind_all(key); !status) return status.error();
+        auto found = (*before)->step();
+        if (!found) return found.error();
+        if (*found) place = {(*before)->column_int64(0), (*before)->column_double(1), (*before)->column_double(2)};
+    }
+    const double square = height_mm * height_mm;
+    place.rank += 1;
+    place.height_sum_mm += height_mm;
+    place.height_sq_sum_mm += square;
+    auto later = db.cached(
+        "UPDATE objects SET cell_rank = cell_rank + 1, cell_height_sum = cell_height_sum + ?6, "
+        "cell_height_sq_sum = cell_height_sq_sum + ?7 WHERE mode = ?1 AND class = ?2 AND outcome = ?3 "
+        "AND height_bin = ?4 AND time_us > ?5");
     if (!later) return later.error();
-    if (auto status = (*later)->bind_all(key); !status) return status.error();
+    std::vector<SqlValue> moved = key;
+    moved.emplace_back(height_mm);
+    moved.emplace_back(square);
+    if (auto status = (*later)->bind_all(moved); !status) return status.error();
     if (auto status = (*later)->run(); !status) return status.error();
     auto cells = db.cached(
         "INSERT OR IGNORE INTO object_cells (mode, class, outcome, height_bin) VALUES (?, ?, ?, ?)");
@@ -152,7 +166,7 @@ Result<std::int64_t> take_rank(Database& db, const Cell& cell, std::int64_t time
         return status.error();
     }
     if (auto status = (*cells)->run(); !status) return status.error();
-    return *before + 1;
+    return place;
 }
 
 Result<std::int64_t> count_objects(Database& db, const ObjectFilter& filter) {
@@ -171,6 +185,91 @@ Result<std::int64_t> count_objects(Database& db, const ObjectFilter& filter) {
         total += *partial;
     }
     return total;
+}
+
+namespace {
+
+// The row of one cell's sums a statement gives: class, outcome, height_bin, count, sum, sum of
+// squares, first and last time.
+Status read_cell_sums(Statement& select, std::vector<CellSums>& out) {
+    for (;;) {
+        auto row = select.step();
+        if (!row) return row.error();
+        if (!*row) return Ok{};
+        const auto height_class = parse_height_class(select.column_text(0));
+        const auto outcome = parse_outcome(select.column_text(1));
+        if (!height_class || !outcome) continue;  // the CHECK constraints make this unreachable
+        out.push_back({*height_class, *outcome, select.column_int64(2), select.column_int64(3),
+                       select.column_double(4), select.column_double(5), select.column_int64(6),
+                       select.column_int64(7)});
+    }
+}
+
+// A cell's objects in [from, to): the last one before `to` less the last one before `from`, in
+// rank and in sums. The CTE is materialised so that each seek runs once per cell.
+Status sum_full_bins(Database& db, const ObjectFilter& filter, const HeightBins& bins,
+                     std::vector<CellSums>& out) {
+    auto last_before = [](std::string_view bound) {
+        return "(SELECT o.id FROM objects o WHERE " + std::string(same_cell) + " AND o.time_us < " +
+               std::string(bound) + " ORDER BY o.time_us DESC, o.cell_rank DESC LIMIT 1)";
+    };
+    std::string sql =
+        "WITH c AS MATERIALIZED (SELECT c.class, c.outcome, c.height_bin, " + last_before("?1") +
+        " AS last_id, " + last_before("?2") + " AS before_id, (SELECT o.time_us FROM objects o WHERE " +
+        std::string(same_cell) +
+        " AND o.time_us >= ?2 ORDER BY o.time_us, o.cell_rank LIMIT 1) AS first_us"
+        " FROM object_cells c WHERE c.height_bin BETWEEN ?3 AND ?4";
+    std::vector<SqlValue> values{filter.to ? to_us(*filter.to) : unbounded_high,
+                                 filter.from ? to_us(*filter.from) : unbounded_low,
+                                 bins.first_full, bins.last_full};
+    add_cell_conditions(filter, sql, values);
+    sql += ") SELECT c.class, c.outcome, c.height_bin, l.cell_rank - coalesce(b.cell_rank, 0),"
+           " l.cell_height_sum - coalesce(b.cell_height_sum, 0),"
+           " l.cell_height_sq_sum - coalesce(b.cell_height_sq_sum, 0), c.first_us, l.time_us"
+           " FROM c JOIN objects l ON l.id = c.last_id LEFT JOIN objects b ON b.id = c.before_id"
+           " WHERE l.cell_rank > coalesce(b.cell_rank, 0)";
+    auto select = db.cached(sql);
+    if (!select) return select.error();
+    if (auto status = (*select)->bind_all(values); !status) return status;
+    return read_cell_sums(**select, out);
+}
+
+// A bin that straddles a height bound: its rows in the range, from the cell index alone.
+Status sum_partial_bin(Database& db, const ObjectFilter& filter, std::int64_t bin,
+                       std::vector<CellSums>& out) {
+    std::string sql =
+        "SELECT c.class, c.outcome, c.height_bin, count(*), sum(o.height_mm),"
+        " sum(o.height_mm * o.height_mm), min(o.time_us), max(o.time_us)"
+        " FROM object_cells c JOIN objects o ON " + std::string(same_cell) +
+        " WHERE o.time_us >= ?1 AND o.time_us < ?2 AND o.height_mm >= ?3 AND o.height_mm <= ?4"
+        " AND c.height_bin = ?5";
+    const double lowest = std::numeric_limits<double>::lowest();
+    const double highest = std::numeric_limits<double>::max();
+    std::vector<SqlValue> values{
+        filter.from ? to_us(*filter.from) : unbounded_low,
+        filter.to ? to_us(*filter.to) : unbounded_high,
+        filter.height_min_m ? *filter.height_min_m * mm_per_m : lowest,
+        filter.height_max_m ? *filter.height_max_m * mm_per_m : highest, bin};
+    add_cell_conditions(filter, sql, values);
+    sql += " GROUP BY c.mode, c.class, c.outcome";
+    auto select = db.cached(sql);
+    if (!select) return select.error();
+    if (auto status = (*select)->bind_all(values); !status) return status;
+    return read_cell_sums(**select, out);
+}
+
+}  // namespace
+
+Result<std::vector<CellSums>> sum_cells(Database& db, const ObjectFilter& filter) {
+    const HeightBins bins = height_bins(filter);
+    std::vector<CellSums> cells;
+    if (bins.first_full <= bins.last_full) {
+        if (auto status = sum_full_bins(db, filter, bins, cells); !status) return status.error();
+    }
+    for (std::int64_t bin : bins.partial) {
+        if (auto status = sum_partial_bin(db, filter, bin, cells); !status) return status.error();
+    }
+    return cells;
 }
 
 }  // namespace armd::store

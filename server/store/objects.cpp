@@ -48,12 +48,12 @@ Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
     if (auto status = check_job(db, object); !status) return status.error();
     const double height_mm = object.height_m * mm_per_m;
     const Cell cell{object.mode, object.height_class, object.outcome, height_bin_of(height_mm)};
-    auto rank = take_rank(db, cell, to_us(object.time));
-    if (!rank) return rank;
+    auto place = take_place(db, cell, to_us(object.time), height_mm);
+    if (!place) return place.error();
     auto insert = db.cached(
         "INSERT INTO objects (job_id, time_us, mode, raw_samples, distance_mm, height_mm, class, "
-        "confidence, destination, cycle_time_s, outcome, height_bin, cell_rank) "
-        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "confidence, destination, cycle_time_s, outcome, height_bin, cell_rank, cell_height_sum, "
+        "cell_height_sq_sum) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     if (!insert) return insert.error();
     auto bound = (*insert)->bind_all({object.job_id, to_us(object.time),
                                       std::int64_t{object.mode}, samples_to_json(object.raw_samples),
@@ -61,7 +61,7 @@ Result<std::int64_t> insert_object(Database& db, const SortedObject& object) {
                                       std::string(to_string(object.height_class)),
                                       object.confidence, object.destination, object.cycle_time_s,
                                       std::string(to_string(object.outcome)), cell.height_bin,
-                                      *rank});
+                                      place->rank, place->height_sum_mm, place->height_sq_sum_mm});
     if (!bound) return bound.error();
     if (auto status = (*insert)->run(); !status) return status.error();
     const std::int64_t id = db.last_insert_rowid();

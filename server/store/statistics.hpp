@@ -47,7 +47,13 @@ struct Statistics {
 };
 
 // "invalid_filter" for a bad filter, a bin width that is not positive, or one so narrow that
-// the histogram would need more than max_histogram_bins bins.
+// the histogram would need more than max_histogram_bins bins. Answered from the cells
+// (store/cells.hpp) without reading the matching rows, in milliseconds over a million objects;
+// a filter on a job, or a bin width that is not a whole number of millimetres, reads the rows
+// (statistics_from_rows).
 Result<Statistics> statistics(Database& db, const ObjectFilter& filter, double bin_width_m);
+
+// The same figures from a scan of the matching rows, which costs in proportion to them.
+Result<Statistics> statistics_from_rows(Database& db, const ObjectFilter& filter, double bin_width_m);
 
 }  // namespace armd::store
