@@ -206,7 +206,7 @@ private:
         auto [ec, n] = co_await http::async_write_header(stream_, serializer, use_tuple);
         bool sent = !ec && head;
         while (!ec && !head && !stop_requested_) {
-            const auto piece = res.chunks();
+            const Result<std::string> piece = co_await res.chunks();
             if (!piece) {
                 log::warn("http.stream_failed", {{"code", piece.error().code}, {"message", piece.error().message}});
                 break;

@@ -1,6 +1,7 @@
 #pragma once
 // What a handler returns: status, content type, body and extra headers. Kept free of Beast so
 // route code compiles fast; the session converts it.
+#include <boost/asio/awaitable.hpp>
 #include <nlohmann/json_fwd.hpp>
 
 #include <functional>
@@ -14,8 +15,10 @@
 namespace armd::api {
 
 // The next piece of a streamed body; "" ends it. An error cuts the answer short: the session
-// closes the connection without the last chunk, so the client sees the body incomplete.
-using BodyChunks = std::function<Result<std::string>()>;
+// closes the connection without the last chunk, so the client sees the body incomplete. A
+// coroutine on the session's executor, so a piece made on another thread (the history's
+// workers) is awaited rather than waited for.
+using BodyChunks = std::function<boost::asio::awaitable<Result<std::string>>()>;
 
 struct Response {
     unsigned status = 200;

@@ -64,10 +64,13 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
     if (!config) return config.error();
     auto store = open_store(options.db);
     if (!store) return store.error();
+    auto history = store::HistoryReader::open(options.db.string());
+    if (!history) return make_error(history.error().code, options.db.string() + ": " + history.error().message);
     std::string created;
     auto api_token = token(options, created);
     if (!api_token) return api_token.error();
-    auto app = std::unique_ptr<Appliance>(new Appliance(io, options, std::move(*config), std::move(*store), *api_token));
+    auto app = std::unique_ptr<Appliance>(new Appliance(io, options, std::move(*config), std::move(*store),
+                                                         std::move(history).value(), *api_token));
     app->created_token_ = std::move(created);
     if (options.sim) {
         auto scenario = sim::load_scenario(options.scenario);
@@ -79,13 +82,14 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
 }
 
 Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
-                     std::string token)
-    : io_(io), options_(options), config_(std::move(config)), store_(std::move(store)) {
+                     std::unique_ptr<store::HistoryReader> history, std::string token)
+    : io_(io), options_(options), config_(std::move(config)), store_(std::move(store)), history_(std::move(history)) {
     domain_.executor = io.get_executor();
     domain_.arm = config_.arm;
     domain_.motion = config_.motion;
     domain_.sensor = config_.sensor;
     domain_.store = &store_;
+    domain_.history = history_.get();
     domain_.layout = layout_from_poses(config_);
     domain_.connect = [this](std::string url) { return connect(std::move(url)); };
     domain_.disconnect = [this] { return disconnect(); };

@@ -31,7 +31,7 @@ public:
 
 private:
     Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
-              std::string token);
+              std::unique_ptr<store::HistoryReader> history, std::string token);
     boost::asio::awaitable<Status> connect(std::string url);
     Status disconnect();
 
@@ -41,6 +41,9 @@ private:
     std::optional<sim::Scenario> scenario_;
     std::unique_ptr<sim::SimHost> sim_;
     store::Store store_;
+    // The history's queries on their own threads; destroyed before the io_context (serve_command),
+    // so every answer it posts finds the io_context still there.
+    std::unique_ptr<store::HistoryReader> history_;
     // One device and one service for the life of the process: a connect to another URL
     // replaces the device's link, and taught poses and the baseline stay as the operator left them.
     std::unique_ptr<device::Device> device_;

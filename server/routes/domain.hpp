@@ -16,6 +16,7 @@
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_service.hpp"
+#include "store/history_reader.hpp"
 #include "store/store.hpp"
 
 namespace armd::routes {
@@ -25,7 +26,8 @@ struct Domain {
     arm::ArmConfig arm;
     motion::MotionModel motion;
     sensor::SensorModel sensor;
-    store::Store* store = nullptr;
+    store::Store* store = nullptr;  // the writer, on the io_context
+    store::HistoryReader* history = nullptr;  // the history's queries, on its own threads
     device::Device* device = nullptr;
     sorting::SortingService* sorting = nullptr;
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included

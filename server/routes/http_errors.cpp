@@ -8,7 +8,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 19> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 20> kStatuses = {{
     {"job_running", 409},
     {"no_job", 409},
     {"invalid_transition", 409},
@@ -23,6 +23,7 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 19> kStatuses = {{
     {"invalid_filter", 400},
     {"invalid_json", 400},
     {"timeout", 503},
+    {"busy", 503},
     {"config_unwritable", 500},
     {"config_unreadable", 500},
     {"config_syntax", 500},

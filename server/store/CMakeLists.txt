@@ -31,6 +31,7 @@ add_library(armd_store
     csv_export.cpp
     database.cpp
     filter.cpp
+    history_reader.cpp
     jobs.cpp
     migrations.cpp
     object_rows.cpp
@@ -42,5 +43,5 @@ add_library(armd_store
     store.cpp
     wal_checkpointer.cpp
     ${ARMD_MIGRATIONS_CPP})
-target_link_libraries(armd_store PUBLIC armd_common PRIVATE armd_log SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(armd_store PUBLIC armd_common Threads::Threads PRIVATE armd_log SQLite::SQLite3 nlohmann_json::nlohmann_json)
 armd_warnings(armd_store)

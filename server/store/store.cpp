@@ -1,5 +1,6 @@
 #include "store/store.hpp"
 
+#include "store/history_reader.hpp"
 #include "store/migrations.hpp"
 
 namespace armd::store {
@@ -19,10 +20,6 @@ constexpr std::string_view connection_settings =
     "PRAGMA foreign_keys = ON;"
     "PRAGMA busy_timeout = 5000;"
     "PRAGMA cache_size = -65536;";
-
-constexpr std::string_view reader_settings =
-    "PRAGMA query_only = ON;"
-    "PRAGMA busy_timeout = 5000;";
 
 constexpr auto checkpoint_period = std::chrono::milliseconds(500);
 
@@ -96,9 +93,8 @@ Result<Statistics> Store::statistics(const ObjectFilter& filter, double bin_widt
 // SQLite's default 2 MB page cache bounds what the scan keeps, not the writer's 64 MiB.
 Result<CsvExport> Store::csv_export(const ObjectFilter& filter, const Ordering& ordering) {
     if (!checkpointer_) return CsvExport::open(db_, filter, ordering);
-    auto reader = Database::open(path_);
+    auto reader = open_reader(path_);
     if (!reader) return reader.error();
-    if (auto status = reader->exec(reader_settings); !status) return status.error();
     return CsvExport::open(db_, filter, ordering, std::move(reader).value());
 }
 

@@ -1,5 +1,6 @@
 // GET /api/objects.csv streams: chunked, every row once after the header, and the server answers
-// other requests while an export larger than the sockets can buffer is still being sent.
+// other requests while an export larger than the sockets can buffer is still being sent. Two
+// exports run at once (the history reader's bound); a third is told to come back later.
 #include <unistd.h>
 
 #include <boost/asio/ip/tcp.hpp>
@@ -116,6 +117,8 @@ TEST(CsvExport, StreamsChunkedCompleteAndAnswersOthersMeanwhile) {
     EXPECT_EQ(status.status, 200);
     const auto page = server.get("/api/objects?limit=1");
     EXPECT_EQ(page.json()["total"], kRows);
+    const auto stats = server.get("/api/objects/stats");
+    EXPECT_EQ(stats.json()["counts"]["total"], kRows);
 
     while (!download.done()) ASSERT_TRUE(download.read_some(csv));
     EXPECT_EQ(csv.header,
@@ -124,6 +127,34 @@ TEST(CsvExport, StreamsChunkedCompleteAndAnswersOthersMeanwhile) {
     EXPECT_EQ(csv.records, kRows);
     EXPECT_EQ(csv.id_sum, kRows * (kRows + 1) / 2);  // every id once
     EXPECT_TRUE(csv.line.empty());                   // the last record is whole
+}
+
+TEST(CsvExport, AThirdExportIsBusyWhileTwoAreOpenAndOthersAreStillAnswered) {
+    const auto dir = std::filesystem::temp_directory_path() / ("armd-csv-busy-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    ASSERT_NO_FATAL_FAILURE(fill(dir / "armd.db"));
+    ServeProcess server({}, dir);
+
+    // Neither client reads past its first records, so both exports stay open.
+    Download first(server.port(), server.token());
+    Download second(server.port(), server.token());
+    CsvReader first_csv;
+    CsvReader second_csv;
+    while (first_csv.records == 0) ASSERT_TRUE(first.read_some(first_csv));
+    while (second_csv.records == 0) ASSERT_TRUE(second.read_some(second_csv));
+
+    const auto third = server.get("/api/objects.csv");
+    EXPECT_EQ(third.status, 503);
+    EXPECT_EQ(third.code(), "busy");
+    Download fourth(server.port(), server.token());
+    EXPECT_EQ(fourth.response().result_int(), 503u);
+    EXPECT_EQ(fourth.response()["Retry-After"], "1");
+
+    // The exports hold their slots, not the workers: queries and the status are still answered.
+    EXPECT_EQ(server.get("/api/status").status, 200);
+    EXPECT_EQ(server.get("/api/objects/stats?bin_mm=2").json()["counts"]["total"], kRows);
+    EXPECT_FALSE(first.done());
+    EXPECT_FALSE(second.done());
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 add_executable(armd_store_tests
     carried_test.cpp
+    cell_statistics_test.cpp
     csv_test.cpp
+    history_reader_test.cpp
     jobs_test.cpp
     migrations_test.cpp
     objects_test.cpp
