@@ -28,3 +28,15 @@ target_compile_definitions(bench_csv_export PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>")
 add_dependencies(bench_csv_export armd)
 armd_warnings(bench_csv_export)
+
+# bench_history_load: the e-stop, jog and status while the history is exported and summarised,
+# and statistics over a million rows. Its smoke run (a small history, label bench) keeps it working.
+add_executable(bench_history_load bench_history_load.cpp armd_process.cpp http_client.cpp)
+target_link_libraries(bench_history_load PRIVATE armd_store Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(bench_history_load PRIVATE
+    ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARMD_BINARY="$<TARGET_FILE:armd>")
+add_dependencies(bench_history_load armd)
+armd_warnings(bench_history_load)
+add_test(NAME bench.history_load.smoke COMMAND bench_history_load --rows 20000 --samples 40)
+set_tests_properties(bench.history_load.smoke PROPERTIES LABELS bench TIMEOUT 60 RUN_SERIAL TRUE)
