@@ -38,5 +38,5 @@ target_compile_definitions(bench_history_load PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>")
 add_dependencies(bench_history_load armd)
 armd_warnings(bench_history_load)
-add_test(NAME bench.history_load.smoke COMMAND bench_history_load --rows 20000 --samples 40)
+add_test(NAME bench.history_load.smoke COMMAND bench_history_load --smoke)
 set_tests_properties(bench.history_load.smoke PROPERTIES LABELS bench TIMEOUT 60 RUN_SERIAL TRUE)

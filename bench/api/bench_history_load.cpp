@@ -8,7 +8,10 @@
 //    over (alternately from the cells and a scan of the rows, whose bin width the cells cannot
 //    answer), and GET /api/objects/stats over all rows idle.
 // Prints the figures against the goals and exits 1 when one is not met.
-//   bench_history_load [--rows 1000000] [--samples 200] [--armd PATH]
+//   bench_history_load [--rows 1000000] [--samples 200] [--armd PATH] [--smoke]
+// --smoke: 20,000 rows and 40 samples, for ctest: everything must be answered and agree, but the
+// latency goals are shown without a verdict, as forty samples make no p99 and a test must not
+// depend on the machine's speed.
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core/flat_buffer.hpp>
 #include <boost/beast/http.hpp>
@@ -22,6 +25,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -206,6 +210,12 @@ struct ControlTimes {
     std::vector<double> estop_ms;
     std::vector<double> jog_ms;
     int failed = 0;
+    std::map<std::string, int> failures;  // "POST /api/jog/continuous 422 stopped" → how often
+
+    void fail(const std::string& what, const bench::HttpReply& reply) {
+        ++failed;
+        ++failures[what + " " + std::to_string(reply.status) + " " + reply.error_code()];
+    }
 };
 
 // The lease, then the gripper to a known pulse (a continuous jog of a limp servo is refused);
@@ -222,16 +232,20 @@ bool prepare(bench::HttpClient& c) {
     return false;
 }
 
-// The reset clears the board's alarm; its next state report clears the e-stop.
-bool recovered(bench::HttpClient& c) {
-    if (c.post("/api/estop/reset").status != 200) return false;
+// The reset clears the board's alarm; its next state report clears the e-stop. The reply that
+// failed, if one did.
+std::optional<bench::HttpReply> recovered(bench::HttpClient& c) {
+    if (auto reset = c.post("/api/estop/reset"); reset.status != 200) return reset;
     for (int attempt = 0; attempt < 100; ++attempt) {
-        if (c.get("/api/status").body["device"]["estop"] == false) {
-            return c.post("/api/gripper", {{"action", "open"}}).status == 200;
+        auto status = c.get("/api/status");
+        if (status.body["device"]["estop"] == false) {
+            auto gripper = c.post("/api/gripper", {{"action", "open"}});
+            if (gripper.status == 200) return std::nullopt;
+            return gripper;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));  // the board's report period is 40 ms
     }
-    return false;
+    return bench::HttpReply{};
 }
 
 // `samples` of the status and the jog (and its stop), and an e-stop every fourth (then its reset,
@@ -240,14 +254,14 @@ ControlTimes control_times(bench::HttpClient& c, int samples) {
     ControlTimes t;
     for (int i = 0; i < samples; ++i) {
         const auto status = c.get("/api/status");
-        if (status.status == 200) t.status_ms.push_back(status.ms); else ++t.failed;
+        if (status.status == 200) t.status_ms.push_back(status.ms); else t.fail("GET /api/status", status);
         const auto jog = c.post("/api/jog/continuous", {{"joint", "gripper"}, {"direction", i % 2 ? 1 : -1}});
-        if (jog.status == 200) t.jog_ms.push_back(jog.ms); else ++t.failed;
+        if (jog.status == 200) t.jog_ms.push_back(jog.ms); else t.fail("POST /api/jog/continuous", jog);
         c.post("/api/jog/stop");
         if (i % 4 == 0) {
             const auto estop = c.post("/api/estop");
-            if (estop.status == 200) t.estop_ms.push_back(estop.ms); else ++t.failed;
-            if (!recovered(c)) ++t.failed;
+            if (estop.status == 200) t.estop_ms.push_back(estop.ms); else t.fail("POST /api/estop", estop);
+            if (auto failed = recovered(c)) t.fail("recovery", *failed);
         }
     }
     return t;
@@ -266,10 +280,18 @@ int main(int argc, char** argv) {
     std::size_t rows = 1'000'000;
     int samples = 200;
     std::string binary = ARMD_BINARY;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (std::strcmp(argv[i], "--rows") == 0) rows = std::stoul(argv[i + 1]);
-        else if (std::strcmp(argv[i], "--samples") == 0) samples = std::stoi(argv[i + 1]);
-        else if (std::strcmp(argv[i], "--armd") == 0) binary = argv[i + 1];
+    bool smoke = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--smoke") == 0) {
+            smoke = true;
+            rows = 20'000;
+            samples = 40;
+            continue;
+        }
+        if (i + 1 == argc) die(std::string("missing value of ") + argv[i]);
+        if (std::strcmp(argv[i], "--rows") == 0) rows = std::stoul(argv[++i]);
+        else if (std::strcmp(argv[i], "--samples") == 0) samples = std::stoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--armd") == 0) binary = argv[++i];
         else die(std::string("unknown option ") + argv[i]);
     }
     const auto dir = std::filesystem::temp_directory_path() / ("armd-bench-history-" + std::to_string(::getpid()));
@@ -331,19 +353,24 @@ int main(int argc, char** argv) {
                     "%d busy, %d failed\n\n",
                     rows, loaded_s, load.exports.load(), load.stats.load(), load.busy.load(), load.failed.load());
         bench::GoalTable t(52, 24, 12);
-        t.row("statistics from the cells, in-process, p50 / max, ms",
+        // A smoke run shows the speed goals without judging them.
+        const auto speed = [&](const std::string& figure, const std::string& value, const char* goal, bool met) {
+            if (smoke) t.row(figure, value, "", true); else t.row(figure, value, goal, met);
+        };
+        speed("statistics from the cells, in-process, p50 / max, ms",
               fixed(in_process.cells_p50_ms, 2) + " / " + fixed(in_process.cells_max_ms, 2), "p50 < 50",
               in_process.cells_p50_ms < kMaxStatsMs);
         t.row("statistics from the rows (before), in-process, ms", fixed(in_process.rows_ms, 1));
         t.row("cells and rows agree", in_process.agree ? "yes" : "NO", "yes", in_process.agree);
         const double stats_p50 = percentile(stats_http, 0.5);
-        t.row("GET /api/objects/stats idle, p50 / max, ms",
-              fixed(stats_p50, 2) + " / " + fixed(percentile(stats_http, 1.0), 2), "p50 < 50",
-              stats_http.size() == 20 && stats_p50 < kMaxStatsMs);
+        t.row("GET /api/objects/stats idle answered", std::to_string(stats_http.size()) + " of 20", "all",
+              stats_http.size() == 20);
+        speed("GET /api/objects/stats idle, p50 / max, ms",
+              fixed(stats_p50, 2) + " / " + fixed(percentile(stats_http, 1.0), 2), "p50 < 50", stats_p50 < kMaxStatsMs);
         const auto pair = [&](const char* name, const std::vector<double>& a, const std::vector<double>& b) {
             t.row(std::string(name) + " idle p50 / p99, ms", fixed(percentile(a, 0.5), 2) + " / " + fixed(percentile(a, 0.99), 2));
             const double p99 = percentile(b, 0.99);
-            t.row(std::string(name) + " loaded p50 / p99, ms", fixed(percentile(b, 0.5), 2) + " / " + fixed(p99, 2),
+            speed(std::string(name) + " loaded p50 / p99, ms", fixed(percentile(b, 0.5), 2) + " / " + fixed(p99, 2),
                   "p99 < 25", !b.empty() && p99 < kMaxLoadedP99Ms);
         };
         pair("/api/status", idle.status_ms, loaded.status_ms);
@@ -356,6 +383,11 @@ int main(int argc, char** argv) {
         t.row("history requests completed under load / failed",
               std::to_string(load.exports + load.stats) + " / " + std::to_string(load.failed.load()), "> 0 / 0",
               loaded_really);
+        for (const auto* times : {&idle, &loaded}) {
+            for (const auto& [what, n] : times->failures) {
+                std::printf("%s failed: %s, %d times\n", times == &idle ? "idle" : "loaded", what.c_str(), n);
+            }
+        }
         failed = t.failed();
     }
     std::error_code ignored;

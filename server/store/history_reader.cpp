@@ -1,5 +1,8 @@
 #include "store/history_reader.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <utility>
 
 namespace armd::store {
@@ -101,8 +104,15 @@ Result<std::unique_ptr<AdmittedExport>> HistoryReader::open_export(const ObjectF
     return std::unique_ptr<AdmittedExport>(new AdmittedExport(std::move(slot), std::move(csv).value()));
 }
 
+// A worker yields the CPU to the io_context: on two cores, with both workers scanning, the
+// control requests' tail doubled when the scheduler treated them alike.
+constexpr int worker_niceness = 10;
+
 // Runs until stopped and the queue is empty, so no caller is left waiting for an answer.
 void HistoryReader::run(Database db) {
+    // Best effort: a thread may always lower its own priority, and if it could not, it would
+    // only compete as before.
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), worker_niceness);
     for (;;) {
         Work work;
         {
