@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -368,9 +369,12 @@ int main(int argc, char** argv) {
         speed("GET /api/objects/stats idle, p50 / max, ms",
               fixed(stats_p50, 2) + " / " + fixed(percentile(stats_http, 1.0), 2), "p50 < 50", stats_p50 < kMaxStatsMs);
         const auto pair = [&](const char* name, const std::vector<double>& a, const std::vector<double>& b) {
-            t.row(std::string(name) + " idle p50 / p99, ms", fixed(percentile(a, 0.5), 2) + " / " + fixed(percentile(a, 0.99), 2));
+            t.row(std::string(name) + " idle p50 / p99 / max, ms", fixed(percentile(a, 0.5), 2) + " / " +
+                                                                  fixed(percentile(a, 0.99), 2) + " / " +
+                                                                  fixed(percentile(a, 1.0), 2));
             const double p99 = percentile(b, 0.99);
-            speed(std::string(name) + " loaded p50 / p99, ms", fixed(percentile(b, 0.5), 2) + " / " + fixed(p99, 2),
+            speed(std::string(name) + " loaded p50 / p99 / max, ms",
+                  fixed(percentile(b, 0.5), 2) + " / " + fixed(p99, 2) + " / " + fixed(percentile(b, 1.0), 2),
                   "p99 < 25", !b.empty() && p99 < kMaxLoadedP99Ms);
         };
         pair("/api/status", idle.status_ms, loaded.status_ms);
@@ -386,6 +390,13 @@ int main(int argc, char** argv) {
         for (const auto* times : {&idle, &loaded}) {
             for (const auto& [what, n] : times->failures) {
                 std::printf("%s failed: %s, %d times\n", times == &idle ? "idle" : "loaded", what.c_str(), n);
+            }
+        }
+        // What armd said about the link, when a control request failed.
+        if (idle.failed + loaded.failed > 0) {
+            std::ifstream log(armd.log_file());
+            for (std::string line; std::getline(log, line);) {
+                if (line.find("link") != std::string::npos) std::printf("armd: %s\n", line.c_str());
             }
         }
         failed = t.failed();
