@@ -43,3 +43,15 @@ armd_warnings(bench_flood)
 add_test(NAME bench.flood_smoke
     COMMAND bench_flood --idle 560 --peers 2 --slowloris 60 --ws-silent 20 --ws-flood 4 --rounds 20 --warmup-s 2)
 set_tests_properties(bench.flood_smoke PROPERTIES LABELS bench TIMEOUT 120 RUN_SERIAL TRUE)
+
+# bench_history_load: the e-stop, jog and status while the history is exported and summarised,
+# and statistics over a million rows. Its smoke run (a small history, label bench) keeps it working.
+add_executable(bench_history_load bench_history_load.cpp armd_process.cpp http_client.cpp)
+target_link_libraries(bench_history_load PRIVATE armd_store Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(bench_history_load PRIVATE
+    ARMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARMD_BINARY="$<TARGET_FILE:armd>")
+add_dependencies(bench_history_load armd)
+armd_warnings(bench_history_load)
+add_test(NAME bench.history_load.smoke COMMAND bench_history_load --smoke)
+set_tests_properties(bench.history_load.smoke PROPERTIES LABELS bench TIMEOUT 60 RUN_SERIAL TRUE)
