@@ -21,7 +21,6 @@ constexpr std::array kCodeStatus{
     CodeStatus{"lease_held", 409},         CodeStatus{"payload_too_large", 413},
     CodeStatus{"headers_too_large", 431},  CodeStatus{"unprocessable", 422},
     CodeStatus{"too_many_requests", 429},  CodeStatus{"internal", 500},
-    CodeStatus{"unavailable", 503},
 };
 
 }  // namespace
