@@ -42,17 +42,8 @@ Options parse(int argc, char** argv) {
     return o;
 }
 
-double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return -1;
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
-
-std::string fixed(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
+using bench::fixed;
+using bench::percentile;
 
 // CPU seconds of the whole process and of its main (io_context) thread over `work`.
 struct CpuShare {

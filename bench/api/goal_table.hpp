@@ -1,8 +1,10 @@
 #pragma once
 // The benches' table of figures against goals, in Markdown. A figure with a goal that is not met
 // prints NOT and makes the run fail: a bench that misses a goal must not exit 0.
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace bench {
 
@@ -32,5 +34,19 @@ private:
     int goal_;
     bool failed_ = false;
 };
+
+// The q-quantile of the samples (nearest rank below), -1 when there are none.
+inline double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+// v with `digits` decimals, for the table's measured column.
+inline std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
 
 }  // namespace bench
