@@ -99,6 +99,15 @@ Result<std::int64_t> count_full_bins(Database& db, const ObjectFilter& filter,
     return single_value(db, sql, values);
 }
 
+// ?1..?5 of a partial bin's query: the filter's time and height bounds (open ends as the
+// widest values) and the bin.
+std::vector<SqlValue> partial_bin_values(const ObjectFilter& filter, std::int64_t bin) {
+    return {filter.from ? to_us(*filter.from) : unbounded_low,
+            filter.to ? to_us(*filter.to) : unbounded_high,
+            filter.height_min_m ? *filter.height_min_m * mm_per_m : std::numeric_limits<double>::lowest(),
+            filter.height_max_m ? *filter.height_max_m * mm_per_m : std::numeric_limits<double>::max(), bin};
+}
+
 Result<std::int64_t> count_partial_bin(Database& db, const ObjectFilter& filter,
                                        std::int64_t bin) {
     std::string sql = "SELECT coalesce(sum((SELECT count(*) FROM objects o WHERE " +
@@ -106,13 +115,7 @@ Result<std::int64_t> count_partial_bin(Database& db, const ObjectFilter& filter,
                       " AND o.time_us >= ?1 AND o.time_us < ?2"
                       " AND o.height_mm >= ?3 AND o.height_mm <= ?4)), 0)"
                       " FROM object_cells c WHERE c.height_bin = ?5";
-    const double lowest = std::numeric_limits<double>::lowest();
-    const double highest = std::numeric_limits<double>::max();
-    std::vector<SqlValue> values{
-        filter.from ? to_us(*filter.from) : unbounded_low,
-        filter.to ? to_us(*filter.to) : unbounded_high,
-        filter.height_min_m ? *filter.height_min_m * mm_per_m : lowest,
-        filter.height_max_m ? *filter.height_max_m * mm_per_m : highest, bin};
+    std::vector<SqlValue> values = partial_bin_values(filter, bin);
     add_cell_conditions(filter, sql, values);
     return single_value(db, sql, values);
 }
@@ -243,13 +246,7 @@ Status sum_partial_bin(Database& db, const ObjectFilter& filter, std::int64_t bi
         " FROM object_cells c JOIN objects o ON " + std::string(same_cell) +
         " WHERE o.time_us >= ?1 AND o.time_us < ?2 AND o.height_mm >= ?3 AND o.height_mm <= ?4"
         " AND c.height_bin = ?5";
-    const double lowest = std::numeric_limits<double>::lowest();
-    const double highest = std::numeric_limits<double>::max();
-    std::vector<SqlValue> values{
-        filter.from ? to_us(*filter.from) : unbounded_low,
-        filter.to ? to_us(*filter.to) : unbounded_high,
-        filter.height_min_m ? *filter.height_min_m * mm_per_m : lowest,
-        filter.height_max_m ? *filter.height_max_m * mm_per_m : highest, bin};
+    std::vector<SqlValue> values = partial_bin_values(filter, bin);
     add_cell_conditions(filter, sql, values);
     sql += " GROUP BY c.mode, c.class, c.outcome";
     auto select = db.cached(sql);
