@@ -99,7 +99,8 @@ void add_builtin_routes(ServerState& state) {
                                            {"paths", map_of(json::object())}, {"components", map_of(json::object())}})},
                SyncHandler([&state](RequestContext&) {
                    return json_response(openapi_document(
-                       state.router, {.public_reads = state.config.public_reads}));
+                       state.router, {.public_reads = state.config.public_reads,
+                                      .tls = state.config.tls.has_value()}));
                }));
     // For a container's health check or a load balancer: needs no token and says nothing but
     // that the server is answering; the arm's state is /api/status's.

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,12 @@ struct AuthThrottleConfig {
     milliseconds decay{60'000};
 };
 
+// A certificate chain (PEM, the server's own first) and its private key (PEM, unencrypted).
+struct TlsFiles {
+    std::filesystem::path certificate;
+    std::filesystem::path key;
+};
+
 struct ServerConfig {
     std::string address = "127.0.0.1";
     std::uint16_t port = 8080;  // 0 picks an ephemeral port (tests)
@@ -67,6 +74,9 @@ struct ServerConfig {
     // Host names the server answers to besides IP literals and localhost (api/host_policy.hpp):
     // the machine's own names and each --allow-host.
     std::vector<std::string> allowed_hosts;
+    // Set: the port speaks HTTPS and wss: only; a plain-HTTP request on it is redirected (GET,
+    // HEAD) or refused (docs/server.md "HTTPS").
+    std::optional<TlsFiles> tls;
     milliseconds lease_timeout{10'000};        // a lease without activity ends after this
     Limits limits;
     AuthThrottleConfig auth_throttle;

@@ -5,7 +5,9 @@
 #include <boost/asio/detached.hpp>
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
+#include <boost/beast/core/detect_ssl.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
 
 #include <algorithm>
@@ -27,6 +29,8 @@ namespace net = boost::asio;
 constexpr auto use_tuple = net::as_tuple(net::use_awaitable);
 using BeastRequest = http::request<http::string_body>;
 using BeastResponse = http::response<http::string_body>;
+using PlainStream = beast::tcp_stream;
+using TlsStream = beast::ssl_stream<beast::tcp_stream>;
 
 constexpr std::size_t kReadChunk = 4096;
 // After an error answer the client may still be sending a body we refused; reading (and
@@ -40,7 +44,7 @@ bool is_http_parse_error(const boost::system::error_code& ec) {
            ec != http::error::end_of_stream && ec != http::error::partial_message;
 }
 
-Request to_request(BeastRequest&& req, const std::string& client_address) {
+Request to_request(BeastRequest&& req, const std::string& client_address, bool secure) {
     Request out;
     out.method = std::string(req.method_string());
     out.target = std::string(req.target());
@@ -51,6 +55,7 @@ Request to_request(BeastRequest&& req, const std::string& client_address) {
     }
     out.body = std::move(req.body());
     out.client_address = client_address;
+    out.secure = secure;
     return out;
 }
 
@@ -72,22 +77,34 @@ BeastResponse to_beast(Response&& res, unsigned version, bool keep_alive, bool h
     return out;
 }
 
-class HttpSession : public Session, public std::enable_shared_from_this<HttpSession> {
+// One class for both transports. On a port that speaks TLS every connection starts as a plain
+// session that only looks at the first bytes: a TLS hello hands the connection (and the bytes
+// read) to a TLS session, anything else is served as plain HTTP, which the pipeline answers
+// with a redirect or a refusal. The deadline armed at accept runs on through the hand-over, so
+// detection, handshake and first header together get header_timeout.
+template <class Stream>
+class HttpSession : public Session, public std::enable_shared_from_this<HttpSession<Stream>> {
+    static constexpr bool kSecure = std::is_same_v<Stream, TlsStream>;
+
 public:
-    HttpSession(std::shared_ptr<ServerState> state, net::ip::tcp::socket socket, std::string peer)
-        : state_(std::move(state)), stream_(std::move(socket)), client_address_(std::move(peer)) {}
+    HttpSession(std::shared_ptr<ServerState> state, Stream stream, std::string peer,
+                beast::flat_buffer buffer = {})
+        : state_(std::move(state)),
+          stream_(std::move(stream)),
+          buffer_(std::move(buffer)),
+          client_address_(std::move(peer)) {}
 
     ~HttpSession() override { state_->remove_session(id_); }
 
     void begin() {
-        id_ = state_->add_session(shared_from_this(), client_address_);
-        net::co_spawn(stream_.get_executor(), serve(shared_from_this()), net::detached);
+        id_ = state_->add_session(this->shared_from_this(), client_address_);
+        net::co_spawn(stream_.get_executor(), serve(this->shared_from_this()), net::detached);
     }
 
     // Idle or mid-read: drop now. Handling: finish the response, then close.
     void shutdown() override {
         stop_requested_ = true;
-        if (!handling_) stream_.cancel();
+        if (!handling_) tcp().cancel();
     }
 
     // A connection proves itself by the token on a request, and the lease holder's by the lease
@@ -103,11 +120,14 @@ public:
 
     void displace() override {
         stop_requested_ = true;
-        stream_.close();
+        tcp().close();
     }
 
 private:
+    beast::tcp_stream& tcp() { return beast::get_lowest_layer(stream_); }
+
     static net::awaitable<void> serve(std::shared_ptr<HttpSession> self) {
+        if (!co_await self->open_transport()) co_return;
         for (bool first = true;; first = false) {
             const bool arrived = co_await self->wait_for_request(first);
             if (!arrived) co_return;
@@ -127,13 +147,42 @@ private:
         }
     }
 
-    // A new connection has header_timeout from its accept for its whole first header; between
-    // later requests the idle timeout applies until a byte arrives.
+    // Plain: on a TLS port, whether the client speaks TLS (then the connection moves to a TLS
+    // session and this one ends). TLS: the handshake, over the bytes detection read. False: the
+    // connection is done with.
+    net::awaitable<bool> open_transport() {
+        if constexpr (kSecure) {
+            auto [ec, used] = co_await stream_.async_handshake(net::ssl::stream_base::server,
+                                                               buffer_.data(), use_tuple);
+            if (ec) {
+                state_->count_close(ec == beast::error::timeout ? CloseReason::header_timeout
+                                                                : CloseReason::tls_failed);
+                co_return false;
+            }
+            buffer_.consume(used);
+            co_return true;
+        } else {
+            if (!state_->tls) co_return true;
+            auto [ec, is_tls] = co_await beast::async_detect_ssl(stream_, buffer_, use_tuple);
+            if (ec == beast::error::timeout) state_->count_close(CloseReason::header_timeout);
+            if (ec || stop_requested_) co_return false;
+            if (!is_tls) co_return true;
+            // The TLS session takes the slot over, as the WebSocket does on an upgrade.
+            state_->remove_session(id_);
+            std::make_shared<HttpSession<TlsStream>>(
+                state_, TlsStream(std::move(stream_), *state_->tls), std::move(client_address_),
+                std::move(buffer_))
+                ->begin();
+            co_return false;
+        }
+    }
+
+    // A new connection has header_timeout from its accept (start_http_session arms it) for its
+    // whole first header; between later requests the idle timeout applies until a byte arrives.
     net::awaitable<bool> wait_for_request(bool first) {
         const auto& limits = state_->config.limits;
-        if (first) stream_.expires_after(limits.header_timeout);
         if (buffer_.size() > 0) co_return !stop_requested_;
-        if (!first) stream_.expires_after(limits.idle_timeout);
+        if (!first) tcp().expires_after(limits.idle_timeout);
         auto [ec, n] = co_await stream_.async_read_some(buffer_.prepare(kReadChunk), use_tuple);
         if (ec == beast::error::timeout) state_->count_close(first ? CloseReason::header_timeout : CloseReason::idle_timeout);
         if (ec) co_return false;
@@ -145,11 +194,11 @@ private:
         const auto& limits = state_->config.limits;
         parser.header_limit(static_cast<std::uint32_t>(limits.max_header_bytes));
         parser.body_limit(limits.max_body_bytes);
-        if (!first) stream_.expires_after(limits.header_timeout);
+        if (!first) tcp().expires_after(limits.header_timeout);
         auto [ec, n] = co_await http::async_read_header(stream_, buffer_, parser, use_tuple);
         if (ec == beast::error::timeout) state_->count_close(CloseReason::header_timeout);
         if (!ec && !parser.is_done()) {
-            stream_.expires_after(limits.body_timeout);
+            tcp().expires_after(limits.body_timeout);
             auto [body_ec, m] = co_await http::async_read(stream_, buffer_, parser, use_tuple);
             if (body_ec == beast::error::timeout) state_->count_close(CloseReason::body_timeout);
             ec = body_ec;
@@ -178,7 +227,7 @@ private:
         const unsigned version = req.version();
         const bool head = req.method() == http::verb::head;
         const bool client_keep_alive = req.keep_alive();
-        RequestContext ctx(to_request(std::move(req), client_address_));
+        RequestContext ctx(to_request(std::move(req), client_address_, kSecure));
         // GCC 12 mis-destroys temporaries in full-expressions containing co_await, so every
         // co_await here stands alone in a declaration.
         Handled handled = co_await handle_request(*state_, ctx);
@@ -208,7 +257,7 @@ private:
     }
 
     net::awaitable<bool> write(BeastResponse& response) {
-        stream_.expires_after(state_->config.limits.write_timeout);
+        tcp().expires_after(state_->config.limits.write_timeout);
         auto [ec, n] = co_await http::async_write(stream_, response, use_tuple);
         handling_ = false;
         co_return !ec;
@@ -221,7 +270,7 @@ private:
         set_head(out, res, keep_alive);
         out.chunked(true);
         http::response_serializer<http::empty_body> serializer{out};
-        stream_.expires_after(state_->config.limits.write_timeout);
+        tcp().expires_after(state_->config.limits.write_timeout);
         auto [ec, n] = co_await http::async_write_header(stream_, serializer, use_tuple);
         bool sent = !ec && head;
         while (!ec && !head && !stop_requested_) {
@@ -231,7 +280,7 @@ private:
                 break;
             }
             sent = piece->empty();
-            stream_.expires_after(state_->config.limits.write_timeout);
+            tcp().expires_after(state_->config.limits.write_timeout);
             if (sent) {
                 const auto last = http::make_chunk_last();
                 auto [last_ec, m] = co_await net::async_write(stream_, last, use_tuple);
@@ -253,18 +302,23 @@ private:
         if (written) co_await drain_and_close();
     }
 
+    // TLS ends with its close_notify first; then, either way, the read side is drained.
     net::awaitable<void> drain_and_close() {
-        boost::system::error_code ec;
-        stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
-        stream_.expires_after(kDrainTimeout);
-        std::size_t drained = 0;
-        char scratch[kReadChunk];
-        while (drained < kDrainLimit) {
-            auto [read_ec, n] = co_await stream_.async_read_some(net::buffer(scratch), use_tuple);
-            if (read_ec) break;
-            drained += n;
+        tcp().expires_after(kDrainTimeout);
+        if constexpr (kSecure) {
+            auto [ec] = co_await stream_.async_shutdown(use_tuple);
+        } else {
+            boost::system::error_code ec;
+            tcp().socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+            std::size_t drained = 0;
+            char scratch[kReadChunk];
+            while (drained < kDrainLimit) {
+                auto [read_ec, n] = co_await stream_.async_read_some(net::buffer(scratch), use_tuple);
+                if (read_ec) break;
+                drained += n;
+            }
         }
-        stream_.close();
+        tcp().close();
     }
 
     net::awaitable<void> upgrade(BeastRequest&& req) {
@@ -283,7 +337,12 @@ private:
         const auto origin = req.find(http::field::origin);
         const std::optional<std::string_view> origin_value =
             origin == req.end() ? std::nullopt : std::optional<std::string_view>(origin->value());
-        if (!origin_allowed(origin_value, req[http::field::host], state_->config.allowed_origins)) {
+        if (state_->tls && !kSecure) {
+            Response refused = error_response(400, "https_required", "this server speaks wss: only");
+            co_await answer_and_close(refused);
+            co_return;
+        }
+        if (!origin_allowed(origin_value, req[http::field::host], kSecure, state_->config.allowed_origins)) {
             Response refused =
                 error_response(403, "forbidden_origin", "WebSocket from this Origin refused");
             co_await answer_and_close(refused);
@@ -296,7 +355,7 @@ private:
     }
 
     std::shared_ptr<ServerState> state_;
-    beast::tcp_stream stream_;
+    Stream stream_;
     beast::flat_buffer buffer_;
     std::string client_address_;
     std::string lease_id_;  // the latest valid X-Lease-Id a request here carried
@@ -310,7 +369,9 @@ private:
 
 void start_http_session(const std::shared_ptr<ServerState>& state, net::ip::tcp::socket socket,
                         std::string peer) {
-    std::make_shared<HttpSession>(state, std::move(socket), std::move(peer))->begin();
+    PlainStream stream(std::move(socket));
+    stream.expires_after(state->config.limits.header_timeout);
+    std::make_shared<HttpSession<PlainStream>>(state, std::move(stream), std::move(peer))->begin();
 }
 
 }  // namespace armd::api

@@ -19,8 +19,13 @@ bool needs_token(Access access, bool public_reads) {
 }
 
 // The errors the pipeline itself answers with, before or instead of the handler.
-std::map<unsigned, std::set<std::string>> pipeline_errors(const Route& route) {
+std::map<unsigned, std::set<std::string>> pipeline_errors(const Route& route, bool tls) {
     std::map<unsigned, std::set<std::string>> out;
+    // Plain HTTP on a TLS port: a navigation is redirected, a request with a token refused.
+    if (tls) {
+        out[400].insert("https_required");
+        if (route.method == "GET" || route.method == "HEAD") out[308].insert("https_required");
+    }
     if (route.meta.body) {
         out[400].insert({"invalid_json", "invalid_request"});
         out[413].insert("payload_too_large");
@@ -67,28 +72,28 @@ json parameters(const Route& route) {
     return list;
 }
 
-json responses(const Route& route) {
+json responses(const Route& route, bool tls) {
     json success = {{"description", "success"}};
     if (!route.meta.response_schema.is_null()) {
         success["content"] = {{route.meta.content_type, {{"schema", route.meta.response_schema}}}};
     }
     json out = {{std::to_string(route.meta.success_status), success}};
-    auto errors = pipeline_errors(route);
+    auto errors = pipeline_errors(route, tls);
     for (const auto& declared : route.meta.errors) errors[declared.status].insert(declared.codes.begin(), declared.codes.end());
     for (const auto& [status, codes] : errors) out[std::to_string(status)] = error_answer(codes);
     return out;
 }
 
-json operation(const Route& route, bool public_reads) {
+json operation(const Route& route, const OpenApiInfo& info) {
     json op = {{"summary", route.meta.summary},
                {"x-armd-access", access_name(route.meta.access)},
-               {"responses", responses(route)}};
+               {"responses", responses(route, info.tls)}};
     if (auto params = parameters(route); !params.empty()) op["parameters"] = std::move(params);
     if (route.meta.body) {
         op["requestBody"] = {{"required", !route.meta.body->optional},
                              {"content", {{"application/json", {{"schema", route.meta.body->schema()}}}}}};
     }
-    op["security"] = needs_token(route.meta.access, public_reads)
+    op["security"] = needs_token(route.meta.access, info.public_reads)
                          ? json::array({{{"apiKey", json::array()}}, {{"bearer", json::array()}}})
                          : json::array();
     return op;
@@ -147,7 +152,7 @@ std::vector<std::string> pattern_params(std::string_view pattern) {
 json openapi_document(const Router& router, const OpenApiInfo& info) {
     json paths = json::object();
     for (const Route& route : router.routes()) {
-        paths[route.pattern][lower(route.method)] = operation(route, info.public_reads);
+        paths[route.pattern][lower(route.method)] = operation(route, info);
     }
     return {{"openapi", "3.1.0"},
             {"info", {{"title", info.title}, {"version", info.version}}},

@@ -13,6 +13,7 @@ struct OpenApiInfo {
     std::string_view title = "armd";
     std::string_view version = "0.1.0";
     bool public_reads = false;  // whether public_read routes are documented as needing no token
+    bool tls = false;           // whether plain-HTTP requests are documented as refused
 };
 
 nlohmann::json openapi_document(const Router& router, const OpenApiInfo& info);

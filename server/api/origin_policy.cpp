@@ -21,11 +21,12 @@ bool is_state_changing(std::string_view method) {
     return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
 }
 
-bool origin_allowed(std::optional<std::string_view> origin, std::string_view host,
+bool origin_allowed(std::optional<std::string_view> origin, std::string_view host, bool secure,
                     const std::vector<std::string>& allowed_origins) {
     if (!origin) return true;
     const std::string presented = normalise(*origin);
-    if (!host.empty() && presented == normalise("http://" + std::string(host))) return true;
+    const std::string own = (secure ? "https://" : "http://") + std::string(host);
+    if (!host.empty() && presented == normalise(own)) return true;
     return std::ranges::any_of(allowed_origins, [&](const std::string& allowed) {
         return normalise(allowed) == presented;
     });

@@ -13,8 +13,9 @@ namespace armd::api {
 // POST, PUT, PATCH, DELETE.
 bool is_state_changing(std::string_view method);
 
-// `host` is the request's Host header; the server's own origin is "http://" + host.
-bool origin_allowed(std::optional<std::string_view> origin, std::string_view host,
+// `host` is the request's Host header; the server's own origin is "http://" + host, or
+// "https://" + host for a request that came over TLS (`secure`).
+bool origin_allowed(std::optional<std::string_view> origin, std::string_view host, bool secure,
                     const std::vector<std::string>& allowed_origins);
 
 }  // namespace armd::api

@@ -21,6 +21,7 @@ struct Request {
     std::vector<std::pair<std::string, std::string>> headers;  // names lower-cased
     std::string body;
     std::string client_address;  // peer IP, the identity the auth throttle counts by
+    bool secure = false;         // arrived over TLS
 };
 
 class RequestContext {
@@ -28,10 +29,13 @@ public:
     explicit RequestContext(Request request);
 
     const std::string& method() const { return request_.method; }
+    // Path and query as sent.
+    const std::string& target() const { return request_.target; }
     // The path without query, still percent-encoded.
     std::string_view path() const { return path_; }
     const std::string& body() const { return request_.body; }
     const std::string& client_address() const { return request_.client_address; }
+    bool secure() const { return request_.secure; }
 
     // A `{name}` segment of the route pattern, percent-decoded; empty if the pattern has none.
     std::string_view param(std::string_view name) const;

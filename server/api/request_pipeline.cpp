@@ -91,7 +91,7 @@ std::optional<Response> check_lease(ServerState& state, RequestContext& ctx, Acc
 
 std::optional<Response> check_origin(ServerState& state, RequestContext& ctx) {
     if (is_state_changing(ctx.method()) &&
-        !origin_allowed(ctx.header("origin"), ctx.header("host").value_or(""),
+        !origin_allowed(ctx.header("origin"), ctx.header("host").value_or(""), ctx.secure(),
                         state.config.allowed_origins)) {
         return error_response(403, "forbidden_origin", "requests from this Origin are refused");
     }
@@ -125,11 +125,29 @@ Response unknown_host(std::string_view host) {
                               "\"; start it with --allow-host for that name");
 }
 
+// A plain-HTTP request on a port that speaks HTTPS. A browser following an old http: link is
+// sent on (GET, HEAD without a token); anything else is refused rather than redirected, so a
+// script learns at once that its token went out in clear text instead of silently resending it.
+Response plain_http_on_tls(RequestContext& ctx) {
+    const auto host = ctx.header("host");
+    const std::string_view target = ctx.target();
+    const bool navigation = (ctx.method() == "GET" || ctx.method() == "HEAD") &&
+                            !presented_token(ctx.header("x-api-key"), ctx.header("authorization"));
+    if (!navigation || !host || host->empty() || !target.starts_with('/')) {
+        return error_response(400, "https_required", "this server speaks HTTPS only: use https://");
+    }
+    const std::string location = "https://" + std::string(*host) + std::string(target);
+    Response response = error_response(308, "https_required", "moved to " + location);
+    response.set_header("Location", location);
+    return response;
+}
+
 }  // namespace
 
 net::awaitable<Handled> handle_request(ServerState& state, RequestContext& ctx) {
     if (const auto host = ctx.header("host"); !host_allowed(host, state.config.allowed_hosts))
         co_return Handled{unknown_host(*host), "unknown_host"};
+    if (state.config.tls && !ctx.secure()) co_return Handled{plain_http_on_tls(ctx), "plain_http"};
     auto match = state.router.match(ctx.method(), ctx.path());
     if (!match.route) {
         const bool is_static = match.allowed.empty() && !ctx.path().starts_with("/api/");

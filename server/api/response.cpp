@@ -17,7 +17,7 @@ constexpr std::array kCodeStatus{
     CodeStatus{"unauthorized", 401},       CodeStatus{"forbidden_origin", 403},
     CodeStatus{"lease_required", 403},     CodeStatus{"not_found", 404},
     CodeStatus{"method_not_allowed", 405}, CodeStatus{"conflict", 409},
-    CodeStatus{"unknown_host", 421},
+    CodeStatus{"unknown_host", 421},       CodeStatus{"https_required", 400},
     CodeStatus{"lease_held", 409},         CodeStatus{"payload_too_large", 413},
     CodeStatus{"headers_too_large", 431},  CodeStatus{"unprocessable", 422},
     CodeStatus{"too_many_requests", 429},  CodeStatus{"internal", 500},

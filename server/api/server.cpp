@@ -8,6 +8,7 @@
 #include "api/builtin_routes.hpp"
 #include "api/listener.hpp"
 #include "api/server_state.hpp"
+#include "api/tls_context.hpp"
 
 namespace armd::api {
 
@@ -25,6 +26,7 @@ constexpr std::array kCloseReasons{
     std::pair{CloseReason::idle_timeout, "idle_timeout"},
     std::pair{CloseReason::ws_auth_timeout, "ws_auth_timeout"},
     std::pair{CloseReason::ws_idle_timeout, "ws_idle_timeout"},
+    std::pair{CloseReason::tls_failed, "tls_failed"},
 };
 
 }  // namespace
@@ -128,6 +130,11 @@ Status Server::start() {
         auto files = StaticFiles::open(state_->config.web_root);
         if (!files) return files.error();
         state_->static_files = std::move(files).value();
+    }
+    if (state_->config.tls) {
+        auto context = tls_context(*state_->config.tls);
+        if (!context) return context.error();
+        state_->tls.emplace(std::move(context).value());
     }
     return start_listener(state_);
 }

@@ -50,7 +50,8 @@ public:
     ControlLease& lease();
     void on_ws_message(std::string type, WsHandler handler);
 
-    // Opens the web root (if configured) and listens. Errors: bad_config, listen_failed.
+    // Opens the web root and loads the TLS files (if configured), then listens. Errors:
+    // bad_config, tls_failed, listen_failed.
     Status start();
     // The bound port (the ephemeral one when config.port is 0); 0 before start.
     std::uint16_t port() const;

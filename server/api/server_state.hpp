@@ -3,6 +3,7 @@
 // object if a connection is still closing.
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/ssl/context.hpp>
 #include <boost/asio/steady_timer.hpp>
 
 #include <cstdint>
@@ -36,6 +37,7 @@ enum class CloseReason {
     idle_timeout,
     ws_auth_timeout,
     ws_idle_timeout,  // no pong, nothing at all, for ws_idle_timeout
+    tls_failed,       // a TLS handshake that failed (a client refusing the certificate, garbage)
 };
 
 struct ServerState : std::enable_shared_from_this<ServerState> {
@@ -63,6 +65,7 @@ struct ServerState : std::enable_shared_from_this<ServerState> {
     std::map<std::string, WsHandler, std::less<>> ws_handlers;
     std::set<std::uint64_t> ws_authenticated;  // sessions a lease may be bound to
     std::optional<boost::asio::ip::tcp::acceptor> acceptor;
+    std::optional<boost::asio::ssl::context> tls;  // set when config.tls is: the port speaks TLS
     boost::asio::steady_timer lease_timer;
     bool lease_timer_armed = false;
     bool stopping = false;

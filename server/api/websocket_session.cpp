@@ -6,7 +6,9 @@
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
+#include <boost/beast/websocket/ssl.hpp>
 #include <nlohmann/json.hpp>
 
 #include "api/api_token.hpp"
@@ -27,9 +29,11 @@ using SteadyClock = std::chrono::steady_clock;
 // Protocol (docs/api.md): the first message authenticates, then the client subscribes; every
 // other message type goes to a handler the app registered. The reader and the writer are two
 // coroutines; only the writer ever writes or closes, because Beast allows one of each in flight.
-class WsSession : public Session, public std::enable_shared_from_this<WsSession> {
+// Stream is the connection under the WebSocket: TCP (ws:) or TLS over TCP (wss:).
+template <class Stream>
+class WsSession : public Session, public std::enable_shared_from_this<WsSession<Stream>> {
 public:
-    WsSession(std::shared_ptr<ServerState> state, beast::tcp_stream stream, std::string client)
+    WsSession(std::shared_ptr<ServerState> state, Stream stream, std::string client)
         : state_(std::move(state)),
           ws_(std::move(stream)),
           client_address_(std::move(client)),
@@ -43,9 +47,9 @@ public:
     }
 
     void begin(http::request<http::string_body> upgrade) {
-        id_ = state_->add_session(shared_from_this(), client_address_);
+        id_ = state_->add_session(this->shared_from_this(), client_address_);
         state_->ws_clients.add(1);
-        std::weak_ptr<WsSession> weak = weak_from_this();
+        std::weak_ptr<WsSession> weak = this->weak_from_this();
         outbox_ = std::make_shared<Outbox>(
             state_->config.limits.ws_event_queue, [this] { wake_.cancel(); },
             [weak] {
@@ -54,7 +58,7 @@ public:
                                         "too slow: event queue overflow");
                 }
             });
-        net::co_spawn(ws_.get_executor(), run(shared_from_this(), std::move(upgrade)),
+        net::co_spawn(ws_.get_executor(), run(this->shared_from_this(), std::move(upgrade)),
                       net::detached);
     }
 
@@ -104,7 +108,7 @@ private:
 
     void arm_auth_deadline() {
         auth_timer_.expires_after(state_->config.limits.ws_auth_timeout);
-        auth_timer_.async_wait([weak = weak_from_this()](boost::system::error_code ec) {
+        auth_timer_.async_wait([weak = this->weak_from_this()](boost::system::error_code ec) {
             auto self = weak.lock();
             if (ec || !self || self->authed_) return;
             self->state_->count_close(CloseReason::ws_auth_timeout);
@@ -163,7 +167,7 @@ private:
         log::info("ws.close", {{"session", id_}, {"client", client_address_}, {"reason", reason}});
         wake_.cancel();
         close_timer_.expires_after(state_->config.limits.ws_close_timeout);
-        close_timer_.async_wait([weak = weak_from_this()](boost::system::error_code ec) {
+        close_timer_.async_wait([weak = this->weak_from_this()](boost::system::error_code ec) {
             auto self = weak.lock();
             if (ec || !self) return;
             boost::system::error_code ignored;
@@ -278,14 +282,14 @@ private:
             reply_error("unauthorized", "this session authenticated without a token");
             return;
         }
-        WsContext context{id_, [weak = weak_from_this()](const json& answer) {
+        WsContext context{id_, [weak = this->weak_from_this()](const json& answer) {
                               if (auto self = weak.lock()) self->reply(answer);
                           }};
         handler->second(context, message);
     }
 
     std::shared_ptr<ServerState> state_;
-    websocket::stream<beast::tcp_stream> ws_;
+    websocket::stream<Stream> ws_;
     std::string client_address_;
     std::shared_ptr<Outbox> outbox_;
     net::steady_timer wake_;
@@ -301,8 +305,16 @@ private:
 }  // namespace
 
 void start_websocket_session(const std::shared_ptr<ServerState>& state, beast::tcp_stream stream,
-                             http::request<http::string_body> upgrade, std::string client_address) {
-    std::make_shared<WsSession>(state, std::move(stream), std::move(client_address))
+                             UpgradeRequest upgrade, std::string client_address) {
+    std::make_shared<WsSession<beast::tcp_stream>>(state, std::move(stream), std::move(client_address))
+        ->begin(std::move(upgrade));
+}
+
+void start_websocket_session(const std::shared_ptr<ServerState>& state,
+                             beast::ssl_stream<beast::tcp_stream> stream, UpgradeRequest upgrade,
+                             std::string client_address) {
+    std::make_shared<WsSession<beast::ssl_stream<beast::tcp_stream>>>(
+        state, std::move(stream), std::move(client_address))
         ->begin(std::move(upgrade));
 }
 

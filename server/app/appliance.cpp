@@ -36,6 +36,7 @@ api::ServerConfig server_config(const ServeOptions& o) {
     config.allowed_origins = o.allowed_origins;
     config.allowed_hosts = machine_names();
     config.allowed_hosts.insert(config.allowed_hosts.end(), o.allowed_hosts.begin(), o.allowed_hosts.end());
+    if (!o.tls_cert.empty()) config.tls = api::TlsFiles{o.tls_cert, o.tls_key};
     return config;
 }
 
@@ -139,7 +140,7 @@ Status Appliance::start() {
     }
     if (auto started = server_->start(); !started) return started;
     log::info("serve.listening", {{"address", options_.address}, {"port", static_cast<int>(server_->port())}});
-    std::cout << "page: " << page_address(options_.address, server_->port(), created_token_) << std::endl;
+    std::cout << "page: " << page_address(options_.address, server_->port(), !options_.tls_cert.empty(), created_token_) << std::endl;
     created_token_.clear();
     return Ok{};
 }

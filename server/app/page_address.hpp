@@ -8,7 +8,9 @@
 
 namespace armd::app {
 
-// "http://HOST:PORT/" (an IPv6 host in brackets), then "#token=TOKEN" when a token is given.
-std::string page_address(std::string_view host, std::uint16_t port, std::string_view token = {});
+// "http://HOST:PORT/" ("https://" for a server with TLS; an IPv6 host in brackets), then
+// "#token=TOKEN" when a token is given.
+std::string page_address(std::string_view host, std::uint16_t port, bool https,
+                         std::string_view token = {});
 
 }  // namespace armd::app

@@ -26,6 +26,9 @@ const char* const kServeUsage =
     "  --allow-origin ORIGIN  another Origin allowed to send commands (repeatable)\n"
     "  --allow-host NAME      another name the server answers to (repeatable; IP addresses,\n"
     "                         localhost and this machine's name need none)\n"
+    "  --tls-cert FILE        serve HTTPS and wss: with this certificate chain (PEM); plain\n"
+    "                         HTTP is then redirected (GET, HEAD) or refused. Needs --tls-key\n"
+    "  --tls-key FILE         the certificate's private key (PEM, unencrypted; keep it 0600)\n"
     "  --log-level LEVEL      debug, info, warn or error (default info)\n";
 
 namespace {
@@ -81,6 +84,8 @@ const std::map<std::string_view, Setter>& valued() {
         {"--token-file", path(&ServeOptions::token_file)},
         {"--allow-origin", [](ServeOptions& o, std::string_view v) { o.allowed_origins.emplace_back(v); return Status(Ok{}); }},
         {"--allow-host", [](ServeOptions& o, std::string_view v) { o.allowed_hosts.emplace_back(v); return Status(Ok{}); }},
+        {"--tls-cert", path(&ServeOptions::tls_cert)},
+        {"--tls-key", path(&ServeOptions::tls_key)},
         {"--log-level", log_level},
     };
     return kValued;
@@ -90,6 +95,13 @@ std::filesystem::path default_db() {
     if (const char* state = std::getenv("XDG_STATE_HOME"); state && *state)
         return std::filesystem::path(state) / "armd" / "armd.db";
     return "armd.db";
+}
+
+Status check_tls_pair(const ServeOptions& o) {
+    if (o.tls_cert.empty() != o.tls_key.empty()) {
+        return make_error("usage", "give --tls-cert and --tls-key together");
+    }
+    return Ok{};
 }
 
 void fill_defaults(ServeOptions& o) {
@@ -127,17 +139,20 @@ Result<ServeOptions> parse_serve_options(Args args) {
         else if (auto set = parse_common(options, args, i); !set) return set.error();
     }
     if (options.sim && options.device_url) return make_error("usage", "give --sim or --device, not both");
+    if (auto pair = check_tls_pair(options); !pair) return pair.error();
     fill_defaults(options);
     return options;
 }
 
 Result<ServeOptions> parse_token_options(Args args) {
-    static const std::set<std::string_view> kTokenFlags = {"--help", "-h", "--db", "--token-file", "--listen"};
+    static const std::set<std::string_view> kTokenFlags = {"--help", "-h", "--db", "--token-file",
+                                                           "--listen", "--tls-cert", "--tls-key"};
     ServeOptions options;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (!kTokenFlags.contains(args[i])) return make_error("usage", "unknown option " + std::string(args[i]));
         if (auto set = parse_common(options, args, i); !set) return set.error();
     }
+    if (auto pair = check_tls_pair(options); !pair) return pair.error();
     fill_defaults(options);
     return options;
 }

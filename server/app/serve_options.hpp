@@ -25,6 +25,8 @@ struct ServeOptions {
     bool public_reads = false;
     std::vector<std::string> allowed_origins;
     std::vector<std::string> allowed_hosts;  // --allow-host, besides the machine's own names
+    std::filesystem::path tls_cert;  // both set: HTTPS (and wss:) only; both empty: plain HTTP
+    std::filesystem::path tls_key;
     log::Level log_level = log::Level::info;
     bool help = false;
 };
@@ -33,7 +35,8 @@ extern const char* const kServeUsage;
 
 // Error code "usage" with a message naming the flag.
 Result<ServeOptions> parse_serve_options(Args args);
-// `armd token`'s: only --db, --token-file and --listen (and --help), with serve's defaults.
+// `armd token`'s: only --db, --token-file, --listen and the TLS pair (and --help), with serve's
+// defaults.
 Result<ServeOptions> parse_token_options(Args args);
 
 }  // namespace armd::app

@@ -13,6 +13,7 @@ namespace {
 
 const char* const kTokenUsage =
     "usage: armd token [--db PATH] [--token-file PATH] [--listen HOST:PORT]\n"
+    "                  [--tls-cert FILE --tls-key FILE]\n"
     "  prints the page's address with the API token, as the first armd serve printed it.\n"
     "  The options are armd serve's, with its defaults: give the ones it was started with\n"
     "  (the token file is <db>.token unless --token-file was given).\n";
@@ -34,7 +35,7 @@ int run_token(Args args) {
         std::cerr << "armd token: " << token.error().message << " (armd serve creates it at its first start)\n";
         return 1;
     }
-    std::cout << "page: " << page_address(options->address, options->port, *token) << '\n';
+    std::cout << "page: " << page_address(options->address, options->port, !options->tls_cert.empty(), *token) << '\n';
     return 0;
 }
 

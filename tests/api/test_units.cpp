@@ -136,15 +136,25 @@ TEST(ControlLease, OneHolderRenewalAndExpiry) {
 
 TEST(OriginPolicy, OwnOriginAllowListOrNone) {
     const std::vector<std::string> allowed{"http://arm.local:8080"};
-    EXPECT_TRUE(origin_allowed(std::nullopt, "127.0.0.1:8080", allowed));
-    EXPECT_TRUE(origin_allowed("http://127.0.0.1:8080", "127.0.0.1:8080", allowed));
-    EXPECT_TRUE(origin_allowed("HTTP://Arm.Local:8080", "127.0.0.1:8080", allowed));
-    EXPECT_FALSE(origin_allowed("http://evil.example", "127.0.0.1:8080", allowed));
-    EXPECT_FALSE(origin_allowed("http://127.0.0.1:8081", "127.0.0.1:8080", allowed));
-    EXPECT_FALSE(origin_allowed("null", "127.0.0.1:8080", allowed));
-    EXPECT_FALSE(origin_allowed("http://127.0.0.1:8080.evil.example", "127.0.0.1:8080", allowed));
+    const bool plain = false;
+    EXPECT_TRUE(origin_allowed(std::nullopt, "127.0.0.1:8080", plain, allowed));
+    EXPECT_TRUE(origin_allowed("http://127.0.0.1:8080", "127.0.0.1:8080", plain, allowed));
+    EXPECT_TRUE(origin_allowed("HTTP://Arm.Local:8080", "127.0.0.1:8080", plain, allowed));
+    EXPECT_FALSE(origin_allowed("http://evil.example", "127.0.0.1:8080", plain, allowed));
+    EXPECT_FALSE(origin_allowed("http://127.0.0.1:8081", "127.0.0.1:8080", plain, allowed));
+    EXPECT_FALSE(origin_allowed("null", "127.0.0.1:8080", plain, allowed));
+    EXPECT_FALSE(origin_allowed("http://127.0.0.1:8080.evil.example", "127.0.0.1:8080", plain, allowed));
     EXPECT_TRUE(is_state_changing("DELETE"));
     EXPECT_FALSE(is_state_changing("GET"));
+}
+
+// Over TLS the page's own origin is https://host; a page served over plain HTTP under the same
+// name is another origin (it could be anyone's on the path), so it is refused.
+TEST(OriginPolicy, OverTlsTheOwnOriginIsHttps) {
+    const std::vector<std::string> none;
+    EXPECT_TRUE(origin_allowed("https://127.0.0.1:8443", "127.0.0.1:8443", true, none));
+    EXPECT_FALSE(origin_allowed("http://127.0.0.1:8443", "127.0.0.1:8443", true, none));
+    EXPECT_FALSE(origin_allowed("https://127.0.0.1:8443", "127.0.0.1:8443", false, none));
 }
 
 class TokenFile : public ::testing::Test {

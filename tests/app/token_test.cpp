@@ -16,9 +16,10 @@ struct Output {
     std::string text;  // stdout and stderr
 };
 
-Output armd_token(const std::string& args) {
+// `armd ARGS`, to its end.
+Output armd(const std::string& args) {
     Output out;
-    const std::string command = std::string(ARMD_BINARY) + " token " + args + " 2>&1";
+    const std::string command = std::string(ARMD_BINARY) + " " + args + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     if (pipe == nullptr) return out;
     char buffer[256];
@@ -27,6 +28,8 @@ Output armd_token(const std::string& args) {
     out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return out;
 }
+
+Output armd_token(const std::string& args) { return armd("token " + args); }
 
 std::string page_of(const ServeProcess& server) { return "http://127.0.0.1:" + std::to_string(server.port()) + "/"; }
 
@@ -57,6 +60,23 @@ TEST(PageAddress, ArmdTokenNamesTheMissingFileAndRefusesServeOnlyOptions) {
     const Output unknown = armd_token("--sim");
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.text.find("unknown option --sim"), std::string::npos) << unknown.text;
+}
+
+// A server started with TLS prints its page as https:, and `armd token` given the same pair
+// prints it the same way; one of the pair alone is a usage error for both commands.
+TEST(PageAddress, WithTlsTheAddressIsHttpsAndThePairGoesTogether) {
+    const Output without_key = armd_token("--db /nonexistent/armd.db --tls-cert /etc/ssl/certs/x.pem");
+    EXPECT_EQ(without_key.status, 2);
+    EXPECT_NE(without_key.text.find("give --tls-cert and --tls-key together"), std::string::npos) << without_key.text;
+    const Output serve = armd("serve --sim --tls-key /k.pem");
+    EXPECT_EQ(serve.status, 2) << serve.text;
+    EXPECT_NE(serve.text.find("give --tls-cert and --tls-key together"), std::string::npos) << serve.text;
+
+    ServeProcess first;
+    const std::string db = (first.dir() / "armd.db").string();
+    const Output https = armd_token("--db '" + db + "' --listen 127.0.0.1:8443 --tls-cert a.crt --tls-key a.key");
+    EXPECT_EQ(https.status, 0) << https.text;
+    EXPECT_EQ(https.text, "page: https://127.0.0.1:8443/#token=" + first.token() + "\n");
 }
 
 }  // namespace

@@ -26,4 +26,24 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         FIXTURES_REQUIRED armd_web
         TIMEOUT 480
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+
+    # The page over HTTPS, with a certificate made here for 127.0.0.1 by Debian's openssl (what an
+    # owner would run, docs/server.md "HTTPS"); Node verifies the server against it.
+    find_program(ARMD_OPENSSL openssl REQUIRED)
+    set(ARMD_TLS_DIR ${CMAKE_BINARY_DIR}/artifacts/tls)
+    add_test(NAME browser.tls-certificate
+             COMMAND ${ARMD_OPENSSL} req -x509 -newkey ec
+                     -pkeyopt ec_paramgen_curve:P-256 -nodes -days 2 -subj /CN=armd-test
+                     -addext subjectAltName=IP:127.0.0.1,DNS:localhost
+                     -keyout ${ARMD_TLS_DIR}/armd.key -out ${ARMD_TLS_DIR}/armd.crt)
+    set_tests_properties(browser.tls-certificate PROPERTIES LABELS browser FIXTURES_SETUP armd_tls_cert TIMEOUT 30)
+    file(MAKE_DIRECTORY ${ARMD_TLS_DIR})
+    add_test(NAME browser.tls
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/tls.test.mjs)
+    set_tests_properties(browser.tls PROPERTIES
+        LABELS browser
+        RUN_SERIAL TRUE
+        FIXTURES_REQUIRED "armd_web;armd_tls_cert"
+        TIMEOUT 240
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS};ARMD_TLS_CERT=${ARMD_TLS_DIR}/armd.crt;ARMD_TLS_KEY=${ARMD_TLS_DIR}/armd.key;NODE_EXTRA_CA_CERTS=${ARMD_TLS_DIR}/armd.crt")
 endif()

@@ -76,7 +76,9 @@ async function readApiToken(server) {
   return stored;
 }
 
-export async function startArmd() {
+// `tls`: { cert, key } serves HTTPS only; Node then trusts the certificate through
+// NODE_EXTRA_CA_CERTS, which ctest sets (it is read once, when Node starts).
+export async function startArmd({ tls } = {}) {
   const dir = await mkdtemp(join(tmpdir(), 'armd-browser-'));
   const port = await freePort();
   const db = join(dir, 'armd.db');
@@ -86,6 +88,7 @@ export async function startArmd() {
   await copyFile(join(repoRoot, 'config', 'al5d.json'), armConfig);
   const args = ['serve', '--sim', '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
     '--web-root', config.webRoot(), '--time-factor', String(config.timeFactor())];
+  if (tls) args.push('--tls-cert', tls.cert, '--tls-key', tls.key);
   const child = spawn(config.armd(), args, {
     cwd: dir,
     stdio: ['ignore', 'pipe', 'pipe'],
@@ -93,7 +96,7 @@ export async function startArmd() {
   let output = '';
   child.stdout.on('data', (chunk) => { output += chunk; });
   child.stderr.on('data', (chunk) => { output += chunk; });
-  const server = { child, dir, db, port, url: `http://127.0.0.1:${port}`, output: () => output, token: null };
+  const server = { child, dir, db, port, url: `${tls ? 'https' : 'http'}://127.0.0.1:${port}`, output: () => output, token: null };
   const exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
   server.exited = exited;
   await until('armd to answer /api/openapi.json', async () => {
@@ -138,8 +141,10 @@ export function launchBrowser() {
 // A fresh browser context (its own storage, like a second operator's browser) with the page
 // open at `path`, the token already entered unless `token` is null, every console error and page
 // error recorded, and everything it receives checked against the server's document.
-export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token, path = '/' } = {}) {
-  const context = await browser.newContext({ viewport, acceptDownloads: true });
+// Chromium does not read NODE_EXTRA_CA_CERTS: a page of a server with a test certificate is
+// opened with `ignoreHTTPSErrors`.
+export async function openPage(browser, server, { viewport = { width: 1440, height: 1000 }, token = server.token, path = '/', ignoreHTTPSErrors = false } = {}) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true, ignoreHTTPSErrors });
   // On a host shared with compilers Chromium has been seen to take 35 s to load and start the
   // page; Playwright's 30 s default then fails a test that is not wrong.
   context.setDefaultTimeout(PAGE_DEADLINE_MS);
