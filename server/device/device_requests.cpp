@@ -192,10 +192,19 @@ asio::awaitable<Status> DeviceCore::wait_ready(std::chrono::milliseconds timeout
         timeout);
 }
 
+// A board that reset, or a link that dropped, since the wait began forgot the move: it never
+// finishes, even if the link is back up and idle by the time the waiter looks (the reset and the
+// new handshake can both be handled before the waiter resumes).
 asio::awaitable<Status> DeviceCore::wait_move_finished(std::chrono::milliseconds timeout) {
     const auto start = state_.counters.status_reports;
+    const auto resets = state_.counters.resets;
+    const auto disconnects = state_.counters.disconnects;
     co_return co_await wait_for(
-        [start](const DeviceState& s) -> std::optional<Status> {
+        [start, resets, disconnects](const DeviceState& s) -> std::optional<Status> {
+            if (s.counters.resets != resets)
+                return Status(make_error(errors::board_reset, "the board reset during the move"));
+            if (s.counters.disconnects != disconnects)
+                return Status(make_error(errors::link_down, "the link dropped during the move"));
             if (auto down = unless_down(s)) return down;
             if (s.firmware == FirmwareState::estop || s.firmware == FirmwareState::alarm)
                 return Status(make_error("stopped", "motion stopped: " + std::string(to_string(s.firmware))));

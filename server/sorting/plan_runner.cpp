@@ -1,6 +1,7 @@
 #include "sorting/plan_runner.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 
 namespace armd::sorting {
@@ -9,8 +10,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Which channels have finished their last command, from the status reports that followed it.
+// A board that reset or a link that dropped since the plan began forgot every command of it:
+// the reports of the fresh board say "still" too, so they must not count as finished.
 class ChannelTracker {
 public:
+    explicit ChannelTracker(const device::DeviceState& s)
+        : resets_(s.counters.resets), disconnects_(s.counters.disconnects) {}
+
+    std::optional<Error> forgotten(const device::DeviceState& s) const {
+        if (s.counters.resets != resets_)
+            return make_error(device::errors::board_reset, "the board reset during the move: its servos are limp");
+        if (s.counters.disconnects != disconnects_)
+            return make_error(device::errors::link_down, "the link dropped during the move");
+        return std::nullopt;
+    }
     void issued(const arm::ChannelSet& channels, std::uint64_t reports_seen) {
         for (std::size_t c = 0; c < channels.size(); ++c) {
             if (!channels[c]) continue;
@@ -42,6 +55,8 @@ public:
     }
 
 private:
+    std::uint64_t resets_;
+    std::uint64_t disconnects_;
     std::array<bool, arm::kChannelCount> pending_{};
     std::array<std::uint64_t, arm::kChannelCount> issued_at_{};
 };
@@ -60,6 +75,7 @@ boost::asio::awaitable<Status> wait_channels(device::Device& device, CancelToken
     for (;;) {
         if (token.cancelled()) co_return *token.cancelled();
         if (auto fault = device_fault(device.state())) co_return *fault;
+        if (auto lost = tracker.forgotten(device.state())) co_return *lost;
         if (tracker.finished(channels)) co_return Ok{};
         if (!co_await token.wait(deadline) && Clock::now() >= deadline)
             co_return make_error(device::errors::timeout, "a move took far longer than planned: " +
@@ -83,7 +99,7 @@ std::optional<Error> device_fault(const device::DeviceState& state) {
 
 boost::asio::awaitable<Result<PlanReport>> run_plan(device::Device& device, CancelToken& token,
                                                     const motion::MotionPlan& plan) {
-    ChannelTracker tracker;
+    ChannelTracker tracker(device.state());
     PlanReport report;
     std::uint64_t ir_seen = device.state().ir.total();
     auto subscription = device.subscribe([&](const device::DeviceState& s, const device::DeviceEvent& e) {

@@ -18,7 +18,8 @@ struct PlanReport {
     std::vector<int> ir_raw;
 };
 
-// Error codes: those of Device::move, "link_down" (the link left ready), "stopped" (the firmware
+// Error codes: those of Device::move, "link_down" (the link left ready, or dropped and came back
+// during the plan), "board_reset" (the board restarted during it), "stopped" (the firmware
 // went to Estop or Alarm), the token's cancel (its code and message), "timeout" (the plan took
 // far longer than planned: a servo or the link is failing). The motion executor is its one
 // caller: jobs and the operator's moves go through it.

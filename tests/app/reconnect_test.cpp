@@ -2,7 +2,10 @@
 // effect, in what GET /api/poses shows and in where the next job drives the arm.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
 
 #include "serve_process.hpp"
 
@@ -10,6 +13,32 @@ namespace armd::app::test {
 namespace {
 
 using nlohmann::json;
+
+// The shipped scenario with its first object 40 s of simulated time (2 s here) after the start:
+// the baseline is calibrated over an empty area however slowly this machine runs the steps
+// before it, and a job still finds its object soon. Written once, removed at exit.
+std::string late_feed_scenario() {
+    struct File {
+        std::filesystem::path path;
+        ~File() { std::filesystem::remove(path); }
+    };
+    static const File file{std::filesystem::temp_directory_path() /
+                           ("armd-late-feed-" + std::to_string(::getpid()) + ".json")};
+    static const bool written = [] {
+        json scenario = json::parse(std::ifstream(ARMD_CONFIG_DIR "/scenarios/default.json"));
+        scenario["feed"]["delay_ms"] = 40000;
+        return static_cast<bool>(std::ofstream(file.path) << scenario.dump());
+    }();
+    EXPECT_TRUE(written) << file.path;
+    return file.path.string();
+}
+
+bool area_empty(const json& truth) {
+    for (const auto& object : truth["objects"]) {
+        if (object["place"] == "sorting_area") return false;
+    }
+    return true;
+}
 
 class Reconnect : public ::testing::Test {
 protected:
@@ -41,7 +70,7 @@ protected:
         return id;
     }
 
-    ServeProcess server_;
+    ServeProcess server_{{"--scenario", late_feed_scenario()}};
     std::string lease_;
 };
 
@@ -104,8 +133,10 @@ TEST_F(Reconnect, ACalibratedBaselineAndMeasurePoseStayInEffect) {
     ASSERT_EQ(raised.status, 200) << raised.body;
     const auto at_measure = raised.json();
     ASSERT_EQ(post("/api/poses/measure/teach").status, 200);
+    ASSERT_TRUE(area_empty(server_.get("/api/sim").json())) << "the first object came before the calibration";
     const auto calibrated = post("/api/calibration/baseline");
     ASSERT_EQ(calibrated.status, 200) << calibrated.body;
+    ASSERT_TRUE(area_empty(server_.get("/api/sim").json())) << "the first object came during the calibration";
     const double baseline_mm = calibrated.json()["baseline_mm"].get<double>();
     ASSERT_GT(baseline_mm, config["thresholds"]["baseline_mm"].get<double>() + 15);
 
