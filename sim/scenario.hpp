@@ -65,7 +65,10 @@ struct Feed {
 struct GraspTolerance {
     double position_m = 0.012;  // grip point to the object's axis, horizontally
     double height_m = 0.015;    // grip point to the grasp height
-    double width_m = 0.004;     // jaws open wider than the object by this much let go
+    // The play the jaws need around the object: they straddle only an object narrower than their
+    // full opening by this much, and let go once they stand this much wider than it again. So an
+    // object they could close on they can always open clear of, as rigid jaws and objects do.
+    double width_m = 0.0005;
 };
 
 struct Scenario {

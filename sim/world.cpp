@@ -88,7 +88,9 @@ void World::feed(double dt_s) {
 
 bool World::touches(const SimObject& object, const Eigen::Vector3d& grip, double width) const {
     const auto& tol = scenario_.grasp;
-    const bool jaws_reached = width <= object.spec.width_m() && previous_width_m_ > object.spec.width_m();
+    // Jaws that cannot open wider than the object by their play never get around it.
+    const bool straddled = object.spec.width_m() + tol.width_m < arm_.gripper.calibration.open_width_m;
+    const bool jaws_reached = straddled && width <= object.spec.width_m() && previous_width_m_ > object.spec.width_m();
     const double off_axis = (grip.head<2>() - object.base_center_m.head<2>()).norm();
     const double off_height = std::abs(grip.z() - (object.base_center_m.z() + grasp_height(object)));
     return jaws_reached && off_axis <= tol.position_m && off_height <= tol.height_m;
@@ -100,9 +102,10 @@ void World::update_grasp() {
     if (held_) {
         SimObject& object = *find(*held_);
         object.base_center_m = grip - Eigen::Vector3d(0, 0, grasp_height(object));
-        // Opening wider than the object lets go; so does a limp gripper.
+        // Nothing but the squeeze holds it: once the jaws stand clear of it, it falls. So does it
+        // from a limp gripper.
         const double commanded = servos_.servo(arm_.gripper.channel).commanded_us;
-        if (commanded == 0.0 || jaw_width(commanded) > object.spec.width_m() + scenario_.grasp.width_m) release(object);
+        if (commanded == 0.0 || width > object.spec.width_m() + scenario_.grasp.width_m) release(object);
     } else {
         for (auto& object : objects_) {
             if (object.place != Place::held && touches(object, grip, width)) {

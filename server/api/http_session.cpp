@@ -302,11 +302,12 @@ private:
         if (written) co_await drain_and_close();
     }
 
-    // TLS ends with its close_notify first; then, either way, the read side is drained.
+    // TLS: our close_notify and the peer's, the record layer's own way of saying "all read".
+    // Plain: the write side shut and the read side drained. Either within the drain timeout.
     net::awaitable<void> drain_and_close() {
         tcp().expires_after(kDrainTimeout);
         if constexpr (kSecure) {
-            auto [ec] = co_await stream_.async_shutdown(use_tuple);
+            co_await stream_.async_shutdown(use_tuple);  // a peer that never answers: the timeout
         } else {
             boost::system::error_code ec;
             tcp().socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);

@@ -84,6 +84,45 @@ TEST(World, GraspsWhenClosingOnTheObjectAndDropsItIntoABin) {
     EXPECT_EQ(world.truth()["objects"][0]["location"], "left");
 }
 
+// The scenario's first object as a cylinder of this diameter.
+Scenario with_first_cylinder(double diameter_m) {
+    Scenario s = scenario("immediate-feed");
+    s.objects.front().size_x_m = s.objects.front().size_y_m = diameter_m;
+    return s;
+}
+
+// The jaws open to 32 mm: a 28 mm cylinder is grasped and, opened again at the bin, falls into it
+// (the rule of a commanded opening 4 mm wider than the object held it for ever).
+TEST(World, AnObjectNearlyAsWideAsTheJawsIsLetGoWhenTheyOpen) {
+    World world(shipped_arm(), shipped_sensor(), with_first_cylinder(0.028));
+    const auto& cal = world.arm().gripper.calibration;
+    ASSERT_NEAR(cal.open_width_m, 0.032, 1e-9);
+    world.step(0.01);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.open_us);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.closed_us);
+    ASSERT_TRUE(world.held_object());
+    EXPECT_NEAR(world.gripper_width_m(), 0.028, 0.0005);
+    pose_world(world, grip_down_at(0.0, 0.22, 0.10), cal.closed_us);
+    // Half-way open is already clear of it: it falls as the jaws part, not once they are wide.
+    const double f = (0.0295 - cal.open_width_m) / (cal.closed_width_m - cal.open_width_m);
+    pose_world(world, grip_down_at(0.0, 0.22, 0.10), cal.open_us + f * (cal.closed_us - cal.open_us));
+    EXPECT_FALSE(world.held_object());
+    EXPECT_EQ(world.objects()[0].place, Place::bin);
+    EXPECT_EQ(world.objects()[0].location, "left");
+}
+
+// Wider than the open jaws less their play: they cannot straddle it, so they close on nothing and
+// it stays on the area; nothing is ever grasped that could not be let go.
+TEST(World, AnObjectTheJawsCannotStraddleIsNeverGrasped) {
+    World world(shipped_arm(), shipped_sensor(), with_first_cylinder(0.0318));
+    const auto& cal = world.arm().gripper.calibration;
+    world.step(0.01);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.open_us);
+    pose_world(world, grip_down_at(0.200, 0.0, 0.0125), cal.closed_us);
+    EXPECT_FALSE(world.held_object());
+    EXPECT_EQ(world.objects()[0].place, Place::sorting_area);
+}
+
 TEST(World, FeedsTheNextObjectOnlyOnceTheArmHasLetGo) {
     World world(shipped_arm(), shipped_sensor(), scenario("immediate-feed"));
     const auto& cal = world.arm().gripper.calibration;

@@ -205,6 +205,26 @@ TEST(JobControl, AGraspThatMissesIsRecordedAndNotCounted) {
         kDeadline);
 }
 
+// Objects 28 mm across in jaws that open to 32 mm are let go where armd records them: each one
+// is in the bucket, none is still held when the next is recorded placed.
+TEST(JobControl, ObjectsNearlyAsWideAsTheJawsEndWhereTheyAreRecorded) {
+    Stack stack("near-jaw-width.json");
+    stack.run(
+        [&]() -> boost::asio::awaitable<void> {
+            co_await stack.connect();
+            const auto ended = co_await stack.run_job({SortMode::bucket, 3, std::nullopt});
+            EXPECT_EQ(ended.state, JobState::completed) << ended.message;
+            EXPECT_EQ(ended.sorted(), 3);
+            const auto truth = stack.truth();
+            EXPECT_TRUE(truth["held"].is_null()) << truth["held"];
+            int in_bucket = 0;
+            for (const auto& object : truth["objects"]) in_bucket += object["location"] == "bucket" ? 1 : 0;
+            EXPECT_EQ(in_bucket, 3);
+            for (const auto& row : stack.objects_of(ended.id)) EXPECT_EQ(row.outcome, store::Outcome::placed);
+        },
+        kDeadline);
+}
+
 TEST(Calibration, MeasuresTheEmptyAreaAndSavesItWithATaughtPose) {
     Stack stack("empty-area.json");
     stack.run(
