@@ -8,8 +8,9 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include <cctype>
 #include <stdexcept>
+
+#include "reply_from_beast.hpp"
 
 namespace armd::api::test {
 namespace {
@@ -41,18 +42,6 @@ bool run_until(net::io_context& io, const bool& done, std::chrono::milliseconds 
 }
 
 tcp::endpoint loopback(std::uint16_t port) { return {net::ip::make_address("127.0.0.1"), port}; }
-
-HttpReply from_beast(http::response<http::string_body>& res) {
-    HttpReply reply;
-    reply.status = static_cast<int>(res.result_int());
-    for (const auto& field : res) {
-        std::string name(field.name_string());
-        for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        reply.headers.emplace(std::move(name), std::string(field.value()));
-    }
-    reply.body = res.body();
-    return reply;
-}
 
 }  // namespace
 

@@ -12,11 +12,12 @@
 #include <openssl/pem.h>
 #include <openssl/x509v3.h>
 
-#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <memory>
 #include <stdexcept>
+
+#include "reply_from_beast.hpp"
 
 namespace armd::api::test {
 namespace {
@@ -70,18 +71,6 @@ std::optional<std::string> run(net::io_context& io, net::awaitable<void> task) {
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
-}
-
-HttpReply from_beast(const http::response<http::string_body>& res) {
-    HttpReply reply;
-    reply.status = static_cast<int>(res.result_int());
-    for (const auto& field : res) {
-        std::string name(field.name_string());
-        for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        reply.headers.emplace(std::move(name), std::string(field.value()));
-    }
-    reply.body = res.body();
-    return reply;
 }
 
 }  // namespace
