@@ -17,6 +17,7 @@ add_library(armd_sim
     sim_object.cpp
     simulator.cpp
     tcp_port.cpp
+    unit.cpp
     world.cpp)
 target_include_directories(armd_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(armd_sim SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})

@@ -22,10 +22,14 @@ int run(const sim::ArmsimOptions& options) {
     if (!sensor) throw std::runtime_error(sensor.error().message);
     auto scenario = sim::load_scenario(options.scenario);
     if (!scenario) throw std::runtime_error(scenario.error().message);
+    auto unit = sim::choose_unit(options.unit_file, options.unit_seed, sensor.value());
+    if (!unit) throw std::runtime_error(unit.error().message);
+    sim::SimOptions sim_options = options.sim;
+    sim_options.unit = *unit;
 
     boost::asio::io_context io;
     sim::Simulator simulator(io, std::move(arm.value()), std::move(sensor.value()), std::move(scenario.value()),
-                             options.sim);
+                             sim_options);
     sim::ControlChannel control(io, simulator);
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](auto, int) {

@@ -8,6 +8,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: armsim [--scenario FILE] [--config FILE] [--time-factor N] [--link PATH] [--no-pty]\n"
     "              [--tcp PORT] [--firmware ELF] [--seed N] [--boot-delay-ms MS]\n"
+    "              [--unit FILE | --unit-seed N]  (the arm as built: docs/simulator.md \"Units\")\n"
     "Control: JSON lines on stdin, e.g. {\"cmd\":\"truth\"}, {\"cmd\":\"unplug\",\"ms\":2000},\n"
     "  {\"cmd\":\"line\",\"garbage\":0.01,\"drop\":0}, {\"cmd\":\"reset\"}, {\"cmd\":\"sensor\",\"fault\":\"stuck\"}";
 
@@ -54,10 +55,13 @@ Result<ArmsimOptions> parse_armsim_options(const std::vector<std::string>& args,
         else if (flag == "--tcp") ok = parse_number(value, options.sim.tcp_port.emplace());
         else if (flag == "--seed") ok = parse_number(value, options.sim.seed);
         else if (flag == "--boot-delay-ms") ok = parse_number(value, options.sim.boot_delay_ms);
+        else if (flag == "--unit") options.unit_file = value;
+        else if (flag == "--unit-seed") ok = parse_number(value, options.unit_seed.emplace());
         else return usage("unknown option " + flag);
         if (!ok) return usage("bad value for " + flag + ": " + value);
     }
     if (!options.sim.pty && !options.sim.tcp_port) return usage("--no-pty needs --tcp");
+    if (options.unit_file && options.unit_seed) return usage("give --unit or --unit-seed, not both");
     return options;
 }
 

@@ -14,6 +14,16 @@ constexpr std::uint64_t kSliceUs = 2000;  // world and board step together at th
 // slower than the real chip) makes simulated time slip rather than starve the event loop.
 constexpr std::uint64_t kMaxTickUs = 50'000;
 
+// The world is built to the unit, not to the config armd reads: the config stays what armd
+// believes, the unit is what the arm really is.
+World make_world(arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenario, const SimOptions& options) {
+    if (!options.unit) return World(std::move(arm), std::move(sensor), std::move(scenario), options.seed);
+    auto real_sensor = true_sensor(std::move(sensor), *options.unit);
+    if (!real_sensor) throw std::runtime_error(real_sensor.error().message);
+    return World(true_arm(std::move(arm), *options.unit), std::move(real_sensor).value(), std::move(scenario),
+                 options.seed);
+}
+
 std::unique_ptr<Board> make_board(const SimOptions& options) {
     if (options.firmware_elf) return std::make_unique<AvrBoard>(*options.firmware_elf, options.boot_delay_ms);
     return std::make_unique<CoreBoard>(options.boot_delay_ms);
@@ -25,7 +35,7 @@ Simulator::Simulator(boost::asio::io_context& io, arm::ArmConfig arm, sensor::Se
                      SimOptions options)
     : io_(io),
       options_(std::move(options)),
-      world_(std::move(arm), std::move(sensor), std::move(scenario), options_.seed),
+      world_(make_world(std::move(arm), std::move(sensor), std::move(scenario), options_)),
       board_(make_board(options_)),
       faults_(options_.seed + 1),
       tick_timer_(io),
@@ -137,6 +147,7 @@ nlohmann::json Simulator::truth() const {
     nlohmann::json ports = nlohmann::json::array();
     for (const auto& port : ports_) ports.push_back({{"address", port->address()}, {"open", port->is_open()}});
     truth["ports"] = ports;
+    truth["unit"] = options_.unit ? unit_json(*options_.unit) : nlohmann::json(nullptr);
     return truth;
 }
 

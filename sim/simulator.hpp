@@ -14,6 +14,7 @@
 #include "sim/board.hpp"
 #include "sim/line_faults.hpp"
 #include "sim/port.hpp"
+#include "sim/unit.hpp"
 #include "sim/world.hpp"
 
 namespace armd::sim {
@@ -26,6 +27,7 @@ struct SimOptions {
     std::optional<std::filesystem::path> firmware_elf;  // run this in simavr instead of the core
     std::uint32_t boot_delay_ms = 500;  // the bootloader's wait after a reset (board time)
     unsigned seed = 1;
+    std::optional<Unit> unit;  // the arm as built differs from the config so: sim/unit.hpp
 };
 
 // Bytes on the line since start, for the bench's share of the 115,200-baud line.

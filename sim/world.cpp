@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arm/kinematics.hpp"
+#include "common/units.hpp"
 
 namespace armd::sim {
 namespace {
@@ -171,6 +172,15 @@ SimObject* World::find(int id) {
     return it == objects_.end() ? nullptr : &*it;
 }
 
+// As a protractor on the arm reads them: from where the servos really are, through the unit's
+// true calibration.
+nlohmann::json World::joints_deg() const {
+    const arm::JointVector q = servos_.joint_angles(arm_);
+    nlohmann::json out = nlohmann::json::array();
+    for (int i = 0; i < arm::kJointCount; ++i) out.push_back(q[i] / kDeg);
+    return out;
+}
+
 nlohmann::json World::truth() const {
     nlohmann::json servos = nlohmann::json::array();
     for (int ch = 0; ch < kServoCount; ++ch) {
@@ -188,6 +198,7 @@ nlohmann::json World::truth() const {
             {"current_ma", current_a() * 1000},
             {"peak_current_ma", peak_current_a_ * 1000},
             {"servos", servos},
+            {"joints_deg", joints_deg()},
             {"grip_point_mm", mm3(grip_point())},
             {"gripper_width_mm", gripper_width_m() * 1000},
             {"held", held_ ? nlohmann::json(*held_) : nlohmann::json(nullptr)},

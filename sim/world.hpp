@@ -51,6 +51,7 @@ public:
     nlohmann::json truth() const;
 
 private:
+    nlohmann::json joints_deg() const;
     void feed(double dt_s);
     void update_grasp();
     bool touches(const SimObject& object, const Eigen::Vector3d& grip, double width) const;

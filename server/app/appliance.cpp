@@ -92,6 +92,9 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
         if (!scenario) return scenario.error();
         app->scenario_ = *scenario;
         app->domain_.layout = layout_from_scenario(*scenario);
+        auto unit = sim::choose_unit(options.unit_file, options.unit_seed, app->config_.sensor);
+        if (!unit) return unit.error();
+        app->unit_ = *unit;
     }
     return app;
 }
@@ -127,6 +130,7 @@ Status Appliance::start() {
     if (scenario_) {
         sim::SimOptions sim_options;
         sim_options.time_factor = options_.time_factor;
+        sim_options.unit = unit_;
         sim_ = std::make_unique<sim::SimHost>(config_.arm, config_.sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
         domain_.device_url = sim_->pty_path();

@@ -39,6 +39,7 @@ private:
     ServeOptions options_;
     AppConfig config_;
     std::optional<sim::Scenario> scenario_;
+    std::optional<sim::Unit> unit_;  // the simulated arm as built, when --unit or --unit-seed
     std::unique_ptr<sim::SimHost> sim_;
     store::Store store_;
     // The history's queries on their own threads; destroyed before the io_context (serve_command),

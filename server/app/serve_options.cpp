@@ -18,6 +18,8 @@ const char* const kServeUsage =
     "  --sim                  start the simulated arm in-process and connect to it\n"
     "  --scenario FILE        the simulator's scenario (default config/scenarios/default.json)\n"
     "  --time-factor N        simulated seconds per wall second (default 1)\n"
+    "  --unit FILE            the simulated arm as built: its servos' and sensor's variation\n"
+    "  --unit-seed N          the same, drawn from a seed (docs/simulator.md \"Units\")\n"
     "  --db PATH              the history database (default $XDG_STATE_HOME/armd/armd.db or ./armd.db)\n"
     "  --web-root DIR         the page's files (default the repository's web/dist when built)\n"
     "  --config FILE          the arm config (default config/al5d.json)\n"
@@ -65,6 +67,15 @@ Status log_level(ServeOptions& o, std::string_view value) {
     return Ok{};
 }
 
+Status unit_seed(ServeOptions& o, std::string_view value) {
+    unsigned seed = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seed);
+    if (ec != std::errc{} || end != value.data() + value.size())
+        return make_error("usage", "--unit-seed: '" + std::string(value) + "' is not a whole number");
+    o.unit_seed = seed;
+    return Ok{};
+}
+
 Setter path(std::filesystem::path ServeOptions::*member) {
     return [member](ServeOptions& o, std::string_view v) {
         o.*member = std::filesystem::path(v);
@@ -78,6 +89,8 @@ const std::map<std::string_view, Setter>& valued() {
         {"--device", [](ServeOptions& o, std::string_view v) { o.device_url = std::string(v); return Status(Ok{}); }},
         {"--scenario", path(&ServeOptions::scenario)},
         {"--time-factor", time_factor},
+        {"--unit", [](ServeOptions& o, std::string_view v) { o.unit_file = std::filesystem::path(v); return Status(Ok{}); }},
+        {"--unit-seed", unit_seed},
         {"--db", path(&ServeOptions::db)},
         {"--web-root", path(&ServeOptions::web_root)},
         {"--config", path(&ServeOptions::config)},
@@ -139,6 +152,9 @@ Result<ServeOptions> parse_serve_options(Args args) {
         else if (auto set = parse_common(options, args, i); !set) return set.error();
     }
     if (options.sim && options.device_url) return make_error("usage", "give --sim or --device, not both");
+    if (options.unit_file && options.unit_seed) return make_error("usage", "give --unit or --unit-seed, not both");
+    if ((options.unit_file || options.unit_seed) && !options.sim)
+        return make_error("usage", "--unit and --unit-seed describe the simulated arm: they need --sim");
     if (auto pair = check_tls_pair(options); !pair) return pair.error();
     fill_defaults(options);
     return options;

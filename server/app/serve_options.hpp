@@ -17,6 +17,9 @@ struct ServeOptions {
     std::optional<std::string> device_url;
     bool sim = false;
     std::filesystem::path scenario;  // the simulator's; empty: the shipped default
+    // The simulated arm as built (sim/unit.hpp), at most one of the two; neither: the config's.
+    std::optional<std::filesystem::path> unit_file;
+    std::optional<unsigned> unit_seed;
     double time_factor = 1.0;
     std::filesystem::path db;
     std::filesystem::path web_root;  // empty: no static files

@@ -188,6 +188,8 @@ void add_sim(api::Router& r) {
                          {"servos", array(object({{"channel", integer()}, {"position_us", number("us")},
                                                   {"commanded_us", number("us")}, {"moving", boolean()},
                                                   {"current_ma", number("mA")}}))},
+                         {"joints_deg", with_description(array(number("deg"), 5),
+                                                         "the true joint angles, as a protractor on the arm reads them")},
                          {"grip_point_mm", array(number("mm"), 3)},
                          {"gripper_width_mm", number("mm")},
                          {"held", with_description(nullable(integer()), "the id of the object in the jaws")},
@@ -201,7 +203,14 @@ void add_sim(api::Router& r) {
                          {"time_factor", number()},
                          {"line", object({{"bytes_to_host", integer()}, {"bytes_from_host", integer()},
                                           {"garbage_rate", number()}, {"drop_rate", number()}})},
-                         {"ports", array(object({{"address", string()}, {"open", boolean()}}))}}));
+                         {"ports", array(object({{"address", string()}, {"open", boolean()}}))},
+                         {"unit", with_description(
+                                      nullable(object({{"joints", array(object({{"offset_deg", number("deg")},
+                                                                                {"scale", number()},
+                                                                                {"reversed", boolean()}}),
+                                                                        5)},
+                                                       {"sensor", object({{"gain", number()}, {"offset_v", number("V")}})}})),
+                                      "how the simulated arm differs from the config (--unit, --unit-seed); null: not at all")}}));
 }
 
 }  // namespace

@@ -83,6 +83,17 @@ TEST_F(Routes, SimShowsTheWorld) {
     const auto sim = server().get("/api/sim").json();
     EXPECT_TRUE(sim.contains("objects"));
     EXPECT_TRUE(sim.contains("current_ma"));
+    EXPECT_EQ(sim["joints_deg"].size(), 5u);
+    EXPECT_TRUE(sim["unit"].is_null()) << "without --unit the arm is built to the config";
+}
+
+// --unit-seed builds the simulated arm to a varied unit and says which in its truth.
+TEST(SimUnit, AServerOnASeededUnitShowsIt) {
+    ServeProcess varied({"--unit-seed", "7"});
+    const auto sim = varied.get("/api/sim").json();
+    ASSERT_TRUE(sim["unit"].is_object()) << sim.dump();
+    EXPECT_EQ(sim["unit"]["joints"].size(), 5u);
+    EXPECT_NE(sim["unit"]["sensor"]["gain"].get<double>(), 1.0);
 }
 
 TEST_F(Routes, MetricsCarryTheAppliancesFigures) {
