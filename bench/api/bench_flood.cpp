@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "armd_process.hpp"
+#include "bench_flags.hpp"
 #include "goal_table.hpp"
 #include "http_client.hpp"
 #include "ws_subscribe.hpp"
@@ -72,10 +73,7 @@ struct Options {
 
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; i += 2) {
-        const std::string flag = argv[i];
-        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-        const std::string value = argv[i + 1];
+    bench::for_each_flag(argc, argv, [&o](const std::string& flag, const std::string& value) {
         if (flag == "--armd") o.armd = value;
         else if (flag == "--idle") o.idle = std::stoi(value);
         else if (flag == "--slowloris") o.slowloris = std::stoi(value);
@@ -85,8 +83,9 @@ Options parse(int argc, char** argv) {
         else if (flag == "--rounds") o.rounds = std::stoi(value);
         else if (flag == "--warmup-s") o.warmup_s = std::stod(value);
         else if (flag == "--reconnect-ms") o.reconnect_ms = std::stoi(value);
-        else throw std::invalid_argument("unknown flag " + flag);
-    }
+        else return false;
+        return true;
+    });
     return o;
 }
 

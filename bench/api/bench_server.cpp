@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "armd_process.hpp"
+#include "bench_flags.hpp"
 #include "goal_table.hpp"
 #include "http_rate.hpp"
 #include "jog_latency.hpp"
@@ -29,16 +30,15 @@ struct Options {
 
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string flag = argv[i];
-        const std::string value = argv[i + 1];
+    bench::for_each_flag(argc, argv, [&o](const std::string& flag, const std::string& value) {
         if (flag == "--armd") o.armd = value;
         else if (flag == "--wrk-seconds") o.wrk_seconds = std::stoi(value);
         else if (flag == "--ws-clients") o.ws_clients = std::stoi(value);
         else if (flag == "--ws-seconds") o.ws_seconds = std::stoi(value);
         else if (flag == "--jogs") o.jogs = std::stoi(value);
-        else throw std::invalid_argument("unknown flag " + flag);
-    }
+        else return false;
+        return true;
+    });
     return o;
 }
 

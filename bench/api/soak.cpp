@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "armd_process.hpp"
+#include "bench_flags.hpp"
 #include "goal_table.hpp"
 #include "http_client.hpp"
 #include "soak_operator.hpp"
@@ -45,17 +46,15 @@ struct Options {
 
 Options parse(int argc, char** argv) {
     Options o;
-    for (int i = 1; i < argc; i += 2) {
-        const std::string flag = argv[i];
-        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-        const std::string value = argv[i + 1];
+    bench::for_each_flag(argc, argv, [&o](const std::string& flag, const std::string& value) {
         if (flag == "--armd") o.armd = value;
         else if (flag == "--scenario") o.scenario = value;
         else if (flag == "--viewers") o.viewers = std::stoi(value);
         else if (flag == "--minutes") o.minutes = std::stod(value);
         else if (flag == "--time-factor") o.time_factor = std::stod(value);
-        else throw std::invalid_argument("unknown flag " + flag);
-    }
+        else return false;
+        return true;
+    });
     if (o.viewers < 0 || o.minutes <= 0 || o.time_factor <= 0) throw std::invalid_argument("values must be positive");
     return o;
 }
