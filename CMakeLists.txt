@@ -31,6 +31,7 @@ set(ARMD_COMPONENTS
     server/arm
     server/sensor
     server/device
+    server/flash
     server/motion
     server/store
     server/sorting

@@ -56,3 +56,4 @@ add_custom_command(
     VERBATIM)
 add_custom_target(armfw ALL DEPENDS ${ARMFW_ELF} ${ARMFW_HEX})
 set(ARMFW_ELF ${ARMFW_ELF} PARENT_SCOPE)
+set(ARMFW_HEX ${ARMFW_HEX} PARENT_SCOPE)

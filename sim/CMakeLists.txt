@@ -10,6 +10,7 @@ add_library(armd_sim
     core_board.cpp
     ir_optics.cpp
     line_faults.cpp
+    line_speed.cpp
     pty_port.cpp
     scenario.cpp
     servo_bank.cpp

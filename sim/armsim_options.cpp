@@ -7,7 +7,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: armsim [--scenario FILE] [--config FILE] [--time-factor N] [--link PATH] [--no-pty]\n"
-    "              [--tcp PORT] [--firmware ELF] [--seed N] [--boot-delay-ms MS]\n"
+    "              [--tcp PORT] [--firmware ELF] [--bootloader HEX] [--seed N] [--boot-delay-ms MS]\n"
     "              [--unit FILE | --unit-seed N]  (the arm as built: docs/simulator.md \"Units\")\n"
     "Control: JSON lines on stdin, e.g. {\"cmd\":\"truth\"}, {\"cmd\":\"unplug\",\"ms\":2000},\n"
     "  {\"cmd\":\"line\",\"garbage\":0.01,\"drop\":0}, {\"cmd\":\"reset\"}, {\"cmd\":\"sensor\",\"fault\":\"stuck\"}";
@@ -51,6 +51,7 @@ Result<ArmsimOptions> parse_armsim_options(const std::vector<std::string>& args,
         else if (flag == "--config") options.config = value;
         else if (flag == "--link") options.sim.pty_link = value;
         else if (flag == "--firmware") options.sim.firmware_elf = value;
+        else if (flag == "--bootloader") options.sim.bootloader_hex = value;
         else if (flag == "--time-factor") ok = parse_number(value, options.sim.time_factor) && options.sim.time_factor > 0;
         else if (flag == "--tcp") ok = parse_number(value, options.sim.tcp_port.emplace());
         else if (flag == "--seed") ok = parse_number(value, options.sim.seed);

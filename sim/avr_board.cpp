@@ -1,5 +1,6 @@
 #include "sim/avr_board.hpp"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
@@ -10,14 +11,31 @@ extern "C" {
 #include <avr_uart.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
+#include <sim_hex.h>
 }
 
 namespace armd::sim {
 namespace {
 
 constexpr std::uint32_t kClockHz = 16'000'000;
-constexpr std::uint64_t kCyclesPerByte = kClockHz / 11'520;  // 10 bits per byte at 115,200 baud
 constexpr std::uint64_t kCyclesPerMs = kClockHz / 1000;
+// USART0's registers in data space (ATmega328P datasheet, register summary).
+constexpr std::uint16_t kUcsr0a = 0xC0;
+constexpr std::uint16_t kUbrr0l = 0xC4;
+constexpr std::uint16_t kUbrr0h = 0xC5;
+constexpr std::uint8_t kU2x0 = 1 << 1;
+constexpr std::uint16_t kMcusr = 0x54;
+
+// The reset flag the chip sets in MCUSR for each cause, which the firmware's banner reports.
+std::uint8_t mcusr_flag(fw_reset_cause cause) {
+    switch (cause) {
+    case FW_RESET_POWER: return 1 << 0;     // PORF
+    case FW_RESET_EXTERNAL: return 1 << 1;  // EXTRF
+    case FW_RESET_BROWNOUT: return 1 << 2;  // BORF
+    case FW_RESET_WATCHDOG: return 1 << 3;  // WDRF
+    default: return 0;
+    }
+}
 // A servo whose pin has been quiet for three frames gets no pulse.
 constexpr std::uint64_t kPulseLostCycles = 60 * kCyclesPerMs;
 
@@ -37,18 +55,25 @@ void log_to_stderr(avr_t*, const int level, const char* format, va_list args) {
 
 }  // namespace
 
-AvrBoard::AvrBoard(const std::filesystem::path& elf, std::uint32_t boot_delay_ms)
+AvrBoard::AvrBoard(const AvrImage& image, std::uint32_t boot_delay_ms)
     : boot_delay_ms_(boot_delay_ms), boot_at_ms_(boot_delay_ms) {
+    if (!image.elf && !image.bootloader) throw std::runtime_error("a simavr board needs a program or a bootloader");
     avr_global_logger_set(&log_to_stderr);
-    elf_firmware_t firmware{};
-    if (elf_read_firmware(elf.c_str(), &firmware) != 0) throw std::runtime_error(elf.string() + ": cannot read firmware");
     avr_ = avr_make_mcu_by_name("atmega328p");
     if (!avr_) throw std::runtime_error("simavr has no atmega328p");
     avr_init(avr_);
-    avr_load_firmware(avr_, &firmware);
+    if (image.elf) {
+        elf_firmware_t firmware{};
+        if (elf_read_firmware(image.elf->c_str(), &firmware) != 0) {
+            throw std::runtime_error(image.elf->string() + ": cannot read firmware");
+        }
+        avr_load_firmware(avr_, &firmware);
+    }
+    if (image.bootloader) load_bootloader(*image.bootloader);
     avr_->frequency = kClockHz;
     avr_->vcc = avr_->avcc = avr_->aref = 5000;
-    // No console echo of the UART and no sleeping in simavr while the firmware polls it.
+    // No console echo of the UART and no sleeping in simavr while a program polls it: the
+    // bootloader counts polls to time out, and a sleep per poll would stretch that a thousandfold.
     std::uint32_t flags = 0;
     avr_ioctl(avr_, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
     flags &= ~(AVR_UART_FLAG_STDIO | AVR_UART_FLAG_POLL_SLEEP);
@@ -62,6 +87,30 @@ AvrBoard::AvrBoard(const std::filesystem::path& elf, std::uint32_t boot_delay_ms
         avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(kServoPins[ch].port), kServoPins[ch].bit),
                                 &on_pin, &pins_[ch]);
     }
+}
+
+// BOOTRST programmed: the reset vector is the bootloader's lowest address (0x7800 for the
+// BotBoarduino's 2 KB boot section), and code runs to the end of flash.
+void AvrBoard::load_bootloader(const std::filesystem::path& hex) {
+    ihex_chunk_p chunks = nullptr;
+    const int count = read_ihex_chunks(hex.c_str(), &chunks);
+    if (count <= 0) throw std::runtime_error(hex.string() + ": not an Intel HEX file");
+    std::uint32_t lowest = avr_->flashend + 1;
+    for (int i = 0; i < count; ++i) {
+        const ihex_chunk_t& chunk = chunks[i];
+        if (chunk.baseaddr + chunk.size > avr_->flashend + 1) {
+            free_ihex_chunks(chunks);
+            throw std::runtime_error(hex.string() + ": does not fit the ATmega328P's 32 KB of flash");
+        }
+        std::copy_n(chunk.data, chunk.size, avr_->flash + chunk.baseaddr);
+        lowest = std::min(lowest, chunk.baseaddr);
+    }
+    free_ihex_chunks(chunks);
+    avr_->reset_pc = avr_->pc = lowest;
+    avr_->codeend = avr_->flashend;
+    avr_->data[kMcusr] = mcusr_flag(FW_RESET_POWER);
+    has_bootloader_ = true;
+    booting_ = false;
 }
 
 AvrBoard::~AvrBoard() { avr_terminate(avr_); }
@@ -95,8 +144,16 @@ std::array<double, 6> AvrBoard::pulses_us() const {
     return pulses;
 }
 
-void AvrBoard::reset(fw_reset_cause, std::uint32_t now_ms) {
+void AvrBoard::reset(fw_reset_cause cause, std::uint32_t now_ms) {
     advance_to(now_ms);
+    cause_ = cause;
+    if (has_bootloader_) {
+        rx_.clear();
+        for (auto& pin : pins_) pin.rise_cycle = pin.last_pulse_cycle = 0;
+        boot_at_ms_ = now_ms;
+        start_program();
+        return;
+    }
     // In reset and in the bootloader the servo pins are inputs: no pulses, every servo limp.
     booting_ = true;
     boot_at_ms_ = now_ms + boot_delay_ms_;
@@ -106,6 +163,9 @@ void AvrBoard::reset(fw_reset_cause, std::uint32_t now_ms) {
 
 void AvrBoard::start_program() {
     avr_reset(avr_);
+    // A reset while the program sleeps would otherwise leave the new start asleep.
+    avr_->state = cpu_Running;
+    avr_->data[kMcusr] = mcusr_flag(cause_);
     // Whether or not simavr restarts its cycle count, board time boot_at_ms_ is this cycle.
     cycle_offset_ = static_cast<std::int64_t>(avr_->cycle) - static_cast<std::int64_t>(boot_at_ms_ * kCyclesPerMs);
     next_rx_cycle_ = 0;
@@ -121,7 +181,15 @@ void AvrBoard::feed_uart() {
     if (rx_.empty() || !rx_ready_ || avr_->cycle < next_rx_cycle_) return;
     avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT), rx_.front());
     rx_.pop_front();
-    next_rx_cycle_ = avr_->cycle + kCyclesPerByte;
+    next_rx_cycle_ = avr_->cycle + 10ULL * kClockHz / uart_baud();  // a start, 8 data and a stop bit
+}
+
+// The rate USART0 really runs at: 16 MHz / (16 or 8 with U2X0) / (UBRR0 + 1), 2 % above
+// 57,600 and 115,200 on a 16 MHz crystal.
+std::uint32_t AvrBoard::uart_baud() const {
+    const std::uint32_t ubrr = (static_cast<std::uint32_t>(avr_->data[kUbrr0h] & 0x0F) << 8) | avr_->data[kUbrr0l];
+    const std::uint32_t divisor = (avr_->data[kUcsr0a] & kU2x0) ? 8 : 16;
+    return kClockHz / (divisor * (ubrr + 1));
 }
 
 void AvrBoard::advance_to(std::uint32_t now_ms) {
@@ -134,6 +202,7 @@ void AvrBoard::advance_to(std::uint32_t now_ms) {
         if (state == cpu_Done || state == cpu_Crashed) {
             // The watchdog fired or the program stopped: the chip restarts, as the real one does.
             avr_reset(avr_);
+            avr_->state = cpu_Running;
         }
     }
 }

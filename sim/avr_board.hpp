@@ -1,11 +1,17 @@
 #pragma once
 // The real firmware image in simavr: the ATmega328P at 16 MHz runs armfw.elf; servo pulse widths
 // are measured on the BotBoarduino's pins (D2, D3, D4, D10, D11, D12), the IR voltage is applied
-// to ADC0 (A0), and the UART is fed at 115,200 baud's byte rate. After power-on and every reset
-// the bootloader's delay passes before the program starts, and bytes arriving meanwhile are
-// lost, as on an Arduino (and in CoreBoard).
+// to ADC0 (A0), and the UART is fed at the byte rate of the baud the program set (UBRR0).
+// Two ways to boot:
+// - without a bootloader image, each reset waits a fixed delay before the program starts and
+//   bytes arriving meanwhile are lost, as on an Arduino (and in CoreBoard);
+// - with one (the Arduino bootloader as Intel HEX), the chip boots as a BotBoarduino does, with
+//   BOOTRST programmed: every reset starts the bootloader at its own address, which talks STK500
+//   to avrdude, writes the flash with SPM and jumps to the program when no one talks to it. The
+//   flash, programmed or not, lives as long as the board.
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sim/board.hpp"
@@ -15,10 +21,15 @@ struct avr_irq_t;
 
 namespace armd::sim {
 
+struct AvrImage {
+    std::optional<std::filesystem::path> elf;         // the program in flash at power-on; none = blank
+    std::optional<std::filesystem::path> bootloader;  // Intel HEX, placed at its own addresses
+};
+
 class AvrBoard final : public Board {
 public:
-    // Throws std::runtime_error if the image cannot be read or the MCU cannot be made.
-    AvrBoard(const std::filesystem::path& elf, std::uint32_t boot_delay_ms);
+    // Throws std::runtime_error if an image cannot be read, is neither, or the MCU cannot be made.
+    AvrBoard(const AvrImage& image, std::uint32_t boot_delay_ms);
     ~AvrBoard() override;
     AvrBoard(const AvrBoard&) = delete;
     AvrBoard& operator=(const AvrBoard&) = delete;
@@ -30,6 +41,7 @@ public:
     void ir_sample(double volts, std::uint16_t raw, std::uint32_t now_ms) override;
     std::array<double, 6> pulses_us() const override;
     bool real_time_only() const override { return true; }
+    std::uint32_t uart_baud() const override;
 
 private:
     struct PinWatch {
@@ -43,6 +55,7 @@ private:
     static void on_uart_xon(avr_irq_t* irq, std::uint32_t value, void* param);
     static void on_uart_xoff(avr_irq_t* irq, std::uint32_t value, void* param);
     static void on_pin(avr_irq_t* irq, std::uint32_t value, void* param);
+    void load_bootloader(const std::filesystem::path& hex);
     void feed_uart();
     void start_program();
 
@@ -54,7 +67,9 @@ private:
     bool rx_ready_ = true;
     std::int64_t cycle_offset_ = 0;  // avr cycle = offset + board ms * cycles per ms
     std::uint32_t boot_delay_ms_;
-    bool booting_ = true;            // in reset or the bootloader: the program does not run
+    bool has_bootloader_ = false;
+    fw_reset_cause cause_ = FW_RESET_POWER;  // what the next start_program reports in MCUSR
+    bool booting_ = true;            // in reset or the modelled boot delay: nothing runs
     std::uint32_t boot_at_ms_ = 0;
 };
 

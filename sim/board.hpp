@@ -30,6 +30,8 @@ public:
     virtual std::array<double, 6> pulses_us() const = 0;
     // Whether the board paces itself to real time (simavr) rather than the simulator's clock.
     virtual bool real_time_only() const = 0;
+    // The speed its UART runs at now: a client at another speed sees garbage (line_speed.hpp).
+    virtual std::uint32_t uart_baud() const = 0;
 };
 
 }  // namespace armd::sim

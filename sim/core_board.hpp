@@ -23,6 +23,7 @@ public:
     void ir_sample(double volts, std::uint16_t raw, std::uint32_t now_ms) override;
     std::array<double, 6> pulses_us() const override { return pulses_us_; }
     bool real_time_only() const override { return false; }
+    std::uint32_t uart_baud() const override { return 115'200; }
 
 
 private:

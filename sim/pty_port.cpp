@@ -23,6 +23,7 @@ void make_raw(const std::string& slave) {
     termios tio{};
     ::tcgetattr(fd, &tio);
     ::cfmakeraw(&tio);
+    ::cfsetspeed(&tio, B115200);
     tio.c_cflag |= HUPCL;
     ::tcsetattr(fd, TCSANOW, &tio);
     ::close(fd);
@@ -39,7 +40,26 @@ bool hangs_up_on_close(int master) {
     return ::tcgetattr(master, &tio) != 0 || (tio.c_cflag & HUPCL) != 0;
 }
 
+struct Speed {
+    speed_t code;
+    std::uint32_t baud;
+};
+constexpr Speed kSpeeds[] = {{B1200, 1200},     {B2400, 2400},     {B4800, 4800},     {B9600, 9600},
+                             {B19200, 19200},   {B38400, 38400},   {B57600, 57600},   {B115200, 115200},
+                             {B230400, 230400}, {B460800, 460800}, {B500000, 500000}, {B921600, 921600},
+                             {B1000000, 1000000}};
+
 }  // namespace
+
+std::optional<std::uint32_t> PtyPort::client_baud() const {
+    termios tio{};
+    if (master_fd_ < 0 || ::tcgetattr(master_fd_, &tio) != 0) return std::nullopt;
+    const speed_t code = ::cfgetospeed(&tio);
+    for (const Speed& s : kSpeeds) {
+        if (s.code == code) return s.baud;
+    }
+    return std::nullopt;
+}
 
 PtyPort::PtyPort(boost::asio::io_context& io, std::optional<std::filesystem::path> link)
     : io_(io), link_(std::move(link)), watch_timer_(io) {
@@ -61,6 +81,7 @@ void PtyPort::create() {
     slave_path_ = ::ptsname(master);
     make_raw(slave_path_);
     master_.emplace(io_, master);
+    master_fd_ = master;
     master_->non_blocking(true);
     dtr_ = false;
     ++generation_;
@@ -81,6 +102,7 @@ void PtyPort::destroy() {
         boost::system::error_code ignored;
         master_->close(ignored);
         master_.reset();
+        master_fd_ = -1;
     }
     if (open_) client_left();
 }

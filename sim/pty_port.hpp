@@ -6,7 +6,8 @@
 // last client closes it, unless the client cleared HUPCL in the port's termios (`stty -hupcl`),
 // which the master reads as the slave's. A client that comes back to a port whose DTR stayed up
 // finds the board as it was. Unplugging closes the master, so the client reads EIO at once;
-// plugging back makes a new pty (DTR down) and moves the symlink to it.
+// plugging back makes a new pty (DTR down) and moves the symlink to it. The client's line speed
+// is read the same way; a new pty starts at 115,200 baud, as if the last program had left it so.
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -31,6 +32,7 @@ public:
     void set_unplugged(bool unplugged) override;
     std::string address() const override { return link_ ? link_->string() : slave_path_; }
     const std::string& slave_path() const { return slave_path_; }
+    std::optional<std::uint32_t> client_baud() const override;
 
 private:
     void create();
@@ -43,6 +45,7 @@ private:
     boost::asio::io_context& io_;
     std::optional<std::filesystem::path> link_;
     std::optional<boost::asio::posix::stream_descriptor> master_;
+    int master_fd_ = -1;  // master_'s, for reading the line's settings from const members
     boost::asio::steady_timer watch_timer_;
     std::string slave_path_;
     PortHandlers handlers_;

@@ -2,6 +2,7 @@
 
 #include "sim/avr_board.hpp"
 #include "sim/core_board.hpp"
+#include "sim/line_speed.hpp"
 #include "sim/pty_port.hpp"
 #include "sim/tcp_port.hpp"
 
@@ -25,7 +26,9 @@ World make_world(arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenar
 }
 
 std::unique_ptr<Board> make_board(const SimOptions& options) {
-    if (options.firmware_elf) return std::make_unique<AvrBoard>(*options.firmware_elf, options.boot_delay_ms);
+    if (options.firmware_elf || options.bootloader_hex) {
+        return std::make_unique<AvrBoard>(AvrImage{options.firmware_elf, options.bootloader_hex}, options.boot_delay_ms);
+    }
     return std::make_unique<CoreBoard>(options.boot_delay_ms);
 }
 
@@ -46,7 +49,8 @@ Simulator::Simulator(boost::asio::io_context& io, arm::ArmConfig arm, sensor::Se
     if (options_.pty) ports_.push_back(std::make_unique<PtyPort>(io_, options_.pty_link));
     if (options_.tcp_port) ports_.push_back(std::make_unique<TcpPort>(io_, *options_.tcp_port));
     for (auto& port : ports_) {
-        port->set_handlers({[this] { reset_pulsed(); }, [this](std::string_view bytes) { from_host(bytes); }, {}});
+        port->set_handlers({[this] { reset_pulsed(); },
+                            [this, from = port.get()](std::string_view bytes) { from_host(*from, bytes); }, {}});
     }
 }
 
@@ -113,12 +117,14 @@ void Simulator::advance(std::uint64_t target_us) {
 void Simulator::to_host(std::string_view bytes) {
     line_.to_host += bytes.size();
     const std::string sent = faults_.apply(bytes);
-    for (auto& port : ports_) port->send(sent);
+    for (auto& port : ports_) port->send(across_line(sent, board_->uart_baud(), port->client_baud()));
 }
 
-void Simulator::from_host(std::string_view bytes) {
+void Simulator::from_host(const Port& from, std::string_view bytes) {
     line_.from_host += bytes.size();
-    board_->receive(faults_.apply(bytes), now_ms());
+    const auto client = from.client_baud();
+    const std::string arrived = client ? across_line(bytes, *client, board_->uart_baud()) : std::string(bytes);
+    board_->receive(faults_.apply(arrived), now_ms());
 }
 
 void Simulator::reset_pulsed() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }

@@ -25,7 +25,10 @@ struct SimOptions {
     std::optional<std::filesystem::path> pty_link;  // a symlink to the pty's slave
     std::optional<std::uint16_t> tcp_port;          // 0 = any free port
     std::optional<std::filesystem::path> firmware_elf;  // run this in simavr instead of the core
-    std::uint32_t boot_delay_ms = 500;  // the bootloader's wait after a reset (board time)
+    // Run this bootloader (Intel HEX) in simavr from every reset, as on the real board; then the
+    // ELF, if any, is only what the flash holds at power-on.
+    std::optional<std::filesystem::path> bootloader_hex;
+    std::uint32_t boot_delay_ms = 500;  // without a bootloader image: its modelled wait after a reset
     unsigned seed = 1;
     std::optional<Unit> unit;  // the arm as built differs from the config so: sim/unit.hpp
 };
@@ -66,7 +69,7 @@ private:
     void tick();
     void advance(std::uint64_t target_us);
     void to_host(std::string_view bytes);
-    void from_host(std::string_view bytes);
+    void from_host(const Port& from, std::string_view bytes);
     void reset_pulsed();
 
     boost::asio::io_context& io_;

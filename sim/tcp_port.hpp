@@ -21,6 +21,7 @@ public:
     bool is_open() const override { return client_.has_value(); }
     void set_unplugged(bool unplugged) override;
     std::string address() const override { return "tcp://127.0.0.1:" + std::to_string(port_); }
+    std::optional<std::uint32_t> client_baud() const override { return std::nullopt; }
     std::uint16_t port() const { return port_; }
 
 private:

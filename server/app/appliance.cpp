@@ -119,6 +119,11 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
     domain_.sorting = sorting_.get();
     domain_.device_url = options.device_url.value_or("");
     domain_.motion_exec = &sorting_->motion();
+    firmware_ = std::make_unique<flash::FirmwareService>(
+        io_.get_executor(), *device_, options_.firmware_hex,
+        flash::LinkHooks{.release_link = [this] { return release_link("released for a firmware flash"); },
+                         .restore_link = [this](const std::string& port) { attach(port); }});
+    domain_.firmware = firmware_.get();
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
     metrics_ = std::make_unique<routes::MetricsFeed>(server_->metrics(), domain_);
@@ -151,18 +156,28 @@ Status Appliance::start() {
 
 awaitable<Status> Appliance::connect(std::string url) {
     if (sorting_->busy()) co_return make_error("job_running", "a job is running; stop it before reconnecting");
+    if (firmware_->busy()) co_return make_error("flash_running", "the board is being flashed; wait for it to finish");
     sorting_->motion().cancel(make_error("link_down", "the link is being replaced"));
-    device_->connect(url);
-    domain_.device_url = std::move(url);
-    log::info("device.connect", {{"url", domain_.device_url}});
+    attach(std::move(url));
     co_return Ok{};
 }
 
+void Appliance::attach(std::string url) {
+    device_->connect(url);
+    domain_.device_url = std::move(url);
+    log::info("device.connect", {{"url", domain_.device_url}});
+}
+
 Status Appliance::disconnect() {
-    if (sorting_->busy()) return make_error("job_running", "a job is running; stop it before disconnecting");
-    sorting_->motion().cancel(make_error("link_down", "disconnected by the operator"));
+    if (firmware_->busy()) return make_error("flash_running", "the board is being flashed; wait for it to finish");
+    return release_link("disconnected by the operator");
+}
+
+Status Appliance::release_link(const std::string& why) {
+    if (sorting_->busy()) return make_error("job_running", "a job is running; stop it first");
+    sorting_->motion().cancel(make_error("link_down", why));
     device_->stop();
-    log::info("device.disconnect", {{"url", domain_.device_url}});
+    log::info("device.disconnect", {{"url", domain_.device_url}, {"why", why}});
     return Ok{};
 }
 

@@ -8,6 +8,7 @@
 #include "api/server.hpp"
 #include "app/app_config.hpp"
 #include "app/serve_options.hpp"
+#include "flash/firmware_service.hpp"
 #include "routes/domain.hpp"
 #include "routes/metrics_feed.hpp"
 #include "routes/topics.hpp"
@@ -33,7 +34,10 @@ private:
     Appliance(boost::asio::io_context& io, const ServeOptions& options, AppConfig config, store::Store store,
               std::unique_ptr<store::HistoryReader> history, std::string token);
     boost::asio::awaitable<Status> connect(std::string url);
+    void attach(std::string url);
     Status disconnect();
+    // Error code "job_running"; otherwise motion is cancelled and the link closed.
+    Status release_link(const std::string& why);
 
     boost::asio::io_context& io_;
     ServeOptions options_;
@@ -49,6 +53,7 @@ private:
     // replaces the device's link, and taught poses and the baseline stay as the operator left them.
     std::unique_ptr<device::Device> device_;
     std::unique_ptr<sorting::SortingService> sorting_;
+    std::unique_ptr<flash::FirmwareService> firmware_;
     routes::Domain domain_;
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;

@@ -19,6 +19,8 @@ constexpr std::array kSubcommands = {
                armd::app::run_serve},
     Subcommand{"token", "the page's address with the API token, as armd serve's first start printed it",
                armd::app::run_token},
+    Subcommand{"firmware", "flash the board's firmware through its bootloader, and check it runs",
+               armd::app::run_firmware},
     Subcommand{"fk", "forward kinematics: link frames and grip pose for 5 joint angles (deg)",
                armd::app::run_fk},
     Subcommand{"ik", "inverse kinematics: every solution for a grip point (mm) and pitch (deg)",

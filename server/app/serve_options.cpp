@@ -117,11 +117,21 @@ Status check_tls_pair(const ServeOptions& o) {
     return Ok{};
 }
 
+}  // namespace
+
+std::filesystem::path shipped_firmware_image() {
+    const auto image = resource_path("firmware/armfw.hex", ARMD_DEFAULT_FIRMWARE_HEX);
+    return std::filesystem::is_regular_file(image) ? image : std::filesystem::path();
+}
+
+namespace {
+
 void fill_defaults(ServeOptions& o) {
     if (o.db.empty()) o.db = default_db();
     if (o.token_file.empty()) o.token_file = o.db.string() + ".token";
     if (o.config.empty()) o.config = resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG);
     if (o.scenario.empty()) o.scenario = resource_path("config/scenarios/default.json", ARMD_DEFAULT_SCENARIO);
+    if (o.firmware_hex.empty()) o.firmware_hex = shipped_firmware_image();
     if (o.web_root.empty()) {
         const auto web_root = resource_path("web", ARMD_DEFAULT_WEB_ROOT);
         if (std::filesystem::is_directory(web_root)) o.web_root = web_root;

@@ -30,6 +30,8 @@ struct ServeOptions {
     std::vector<std::string> allowed_hosts;  // --allow-host, besides the machine's own names
     std::filesystem::path tls_cert;  // both set: HTTPS (and wss:) only; both empty: plain HTTP
     std::filesystem::path tls_key;
+    // The firmware image the page and the API flash; empty when this build ships none.
+    std::filesystem::path firmware_hex;
     log::Level log_level = log::Level::info;
     bool help = false;
 };
@@ -41,5 +43,8 @@ Result<ServeOptions> parse_serve_options(Args args);
 // `armd token`'s: only --db, --token-file, --listen and the TLS pair (and --help), with serve's
 // defaults.
 Result<ServeOptions> parse_token_options(Args args);
+// armd's own firmware image: installed beside the program, or in the build tree; empty when
+// this build has none (configured with -DARMD_FIRMWARE=OFF).
+std::filesystem::path shipped_firmware_image();
 
 }  // namespace armd::app

@@ -15,5 +15,6 @@ int run_statics(Args args);
 int run_workspace(Args args);
 int run_serve(Args args);
 int run_token(Args args);
+int run_firmware(Args args);
 
 }  // namespace armd::app

@@ -38,12 +38,12 @@ void add_connection_routes(api::Server& server, Domain& d) {
     server.router().add("POST", "/api/connection",
                         {.summary = "Connect to the board at a URL", .access = api::Access::control,
                          .body = kConnect, .response_schema = link,
-                         .errors = {{409, {"job_running"}},
+                         .errors = {{409, {"job_running", "flash_running"}},
                                     {422, {"open_failed", "bad_url", "connect_failed", "link_down"}}}},
                         api::Handler([&d](api::RequestContext& ctx) { return connect(d, ctx); }));
     server.router().add("DELETE", "/api/connection",
                         {.summary = "Close the link to the board", .access = api::Access::control,
-                         .response_schema = link, .errors = {{409, {"job_running"}}}},
+                         .response_schema = link, .errors = {{409, {"job_running", "flash_running"}}}},
                         api::SyncHandler([&d](api::RequestContext&) { return disconnect(d); }));
 }
 

@@ -13,6 +13,7 @@
 #include "arm/arm_config.hpp"
 #include "common/result.hpp"
 #include "device/device.hpp"
+#include "flash/firmware_service.hpp"
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_service.hpp"
@@ -31,6 +32,7 @@ struct Domain {
     device::Device* device = nullptr;
     sorting::SortingService* sorting = nullptr;
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
+    flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.
     nlohmann::json layout = nlohmann::json::object();

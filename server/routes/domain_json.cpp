@@ -158,4 +158,21 @@ json object_json(const store::SortedObject& o) {
             {"raw_samples", o.raw_samples}};
 }
 
+json flash_json(const flash::FlashStatus& f) {
+    auto time = [](const auto& t) {
+        return t ? json(iso_text(std::chrono::time_point_cast<std::chrono::microseconds>(*t))) : json(nullptr);
+    };
+    return {{"state", flash::to_string(f.state)},
+            {"port", f.port},
+            {"phase", flash::to_string(f.progress.phase)},
+            {"percent", f.progress.percent},
+            {"baud", f.progress.baud ? json(f.progress.baud) : json(nullptr)},
+            {"image_version", f.image_version ? json(*f.image_version) : json(nullptr)},
+            {"board_version", f.board_version ? json(*f.board_version) : json(nullptr)},
+            {"started_at", time(f.started_at)},
+            {"finished_at", time(f.finished_at)},
+            {"avrdude_ms", f.avrdude_duration ? json(f.avrdude_duration->count()) : json(nullptr)},
+            {"error", f.error ? json{{"code", f.error->code}, {"message", f.error->message}} : json(nullptr)}};
+}
+
 }  // namespace armd::routes

@@ -6,6 +6,7 @@
 
 #include "arm/arm_config.hpp"
 #include "device/device_state.hpp"
+#include "flash/firmware_service.hpp"
 #include "sorting/job.hpp"
 #include "store/records.hpp"
 
@@ -28,5 +29,6 @@ nlohmann::json counts_json(const store::JobCounts& counts);
 nlohmann::json job_json(const sorting::JobSnapshot& job);
 nlohmann::json stored_job_json(const store::Job& job);
 nlohmann::json object_json(const store::SortedObject& object);
+nlohmann::json flash_json(const flash::FlashStatus& flash);
 
 }  // namespace armd::routes

@@ -213,10 +213,34 @@ void add_sim(api::Router& r) {
                                       "how the simulated arm differs from the config (--unit, --unit-seed); null: not at all")}}));
 }
 
+void add_firmware(api::Router& r) {
+    r.add_schema("FirmwareFlash",
+                 object({{"state", text({"idle", "flashing", "succeeded", "failed"})},
+                         {"port", string()},
+                         {"phase", with_description(text({"connecting", "writing", "verifying"}),
+                                                    "avrdude's step; `percent` is of this step")},
+                         {"percent", integer("%")},
+                         {"baud", with_description(nullable(integer()), "the speed being tried or that answered")},
+                         {"image_version", nullable(string())},
+                         {"board_version", with_description(nullable(string()), "from the banner after the flash")},
+                         {"started_at", nullable(string())},
+                         {"finished_at", nullable(string())},
+                         {"avrdude_ms", nullable(integer("ms"))},
+                         {"error", nullable(object({{"code", string()}, {"message", string()}}))}}));
+    r.add_schema("Firmware",
+                 object({{"shipped", with_description(nullable(object({{"version", nullable(string())}, {"bytes", integer()}})),
+                                                      "the image this armd flashes; null when it has none")},
+                         {"shipped_error", nullable(string())},
+                         {"board", with_description(nullable(object({{"version", string()}})),
+                                                    "what the board's last banner said")},
+                         {"flash", ref("FirmwareFlash")}}));
+}
+
 }  // namespace
 
 void add_domain_schemas(api::Router& router) {
     add_device(router);
+    add_firmware(router);
     add_jobs(router);
     add_arm(router);
     add_poses(router);

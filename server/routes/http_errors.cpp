@@ -8,8 +8,10 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 20> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 22> kStatuses = {{
     {"job_running", 409},
+    {"flash_running", 409},
+    {"port_busy", 409},
     {"no_job", 409},
     {"invalid_transition", 409},
     {"job_not_running", 409},

@@ -31,6 +31,7 @@ constexpr TopicSpec kTopics[] = {
     {"ir", api::TopicKind::sample, "IrSample"},  {"joints", api::TopicKind::sample, "Arm"},
     {"link", api::TopicKind::event, "Link"},     {"job", api::TopicKind::event, "Job"},
     {"object", api::TopicKind::event, "SortedObject"}, {"carried_object", api::TopicKind::event, "CarriedObject"},
+    {"firmware", api::TopicKind::event, "FirmwareFlash"},
 };
 
 }  // namespace
@@ -55,6 +56,9 @@ void Topics::bind() {
     });
     objects_ = d_.sorting->subscribe_objects([this](const store::SortedObject& object) {
         (void)server_.hub().publish("object", object_json(object));
+    });
+    flash_ = d_.firmware->subscribe([this](const flash::FlashStatus& flash) {
+        (void)server_.hub().publish("firmware", flash_json(flash));
     });
     carried_ = d_.sorting->subscribe_carried([this](const sorting::CarriedObjectEvent& carried) {
         (void)server_.hub().publish("carried_object", carried_json(carried));

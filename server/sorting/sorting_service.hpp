@@ -13,16 +13,18 @@
 
 #include "common/result.hpp"
 #include "device/device.hpp"
+#include "device/observers.hpp"
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/job.hpp"
 #include "sorting/job_runner.hpp"
 #include "sorting/motion_executor.hpp"
-#include "sorting/observers.hpp"
 #include "sorting/sorting_config.hpp"
 #include "store/store.hpp"
 
 namespace armd::sorting {
+
+using device::Subscription;
 
 class SortingService {
 public:
@@ -87,10 +89,10 @@ private:
     std::shared_ptr<JobRunner> job_;
     std::optional<JobSnapshot> last_;
     bool calibrating_ = false;
-    Observers<JobSnapshot> job_observers_;
-    Observers<store::SortedObject> object_observers_;
-    Observers<CarriedObjectEvent> carried_observers_;
-    Observers<std::optional<JobSnapshot>> idle_observers_;
+    device::Observers<JobSnapshot> job_observers_;
+    device::Observers<store::SortedObject> object_observers_;
+    device::Observers<CarriedObjectEvent> carried_observers_;
+    device::Observers<std::optional<JobSnapshot>> idle_observers_;
 };
 
 }  // namespace armd::sorting

@@ -27,6 +27,22 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         TIMEOUT 480
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
 
+    # Flashing from the page: armsim runs the Arduino bootloader in simavr beside `armd serve
+    # --device`, which flashes the shipped image with avrdude (tests/flash's requirements).
+    if(TARGET armsim AND DEFINED ARMFW_ELF)
+        find_program(ARMD_AVRDUDE avrdude REQUIRED)
+        find_file(ARMD_ARDUINO_BOOTLOADER ATmegaBOOT_168_atmega328.hex REQUIRED NO_DEFAULT_PATH
+                  PATHS /usr/share/arduino/hardware/arduino/avr/bootloaders/atmega)
+        add_test(NAME browser.firmware
+                 COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/firmware.test.mjs)
+        set_tests_properties(browser.firmware PROPERTIES
+            LABELS browser
+            RUN_SERIAL TRUE
+            FIXTURES_REQUIRED armd_web
+            TIMEOUT 240
+            ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMSIM_BIN=$<TARGET_FILE:armsim>;ARMFW_ELF=${ARMFW_ELF};ARDUINO_BOOTLOADER_HEX=${ARMD_ARDUINO_BOOTLOADER};ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+    endif()
+
     # The page over HTTPS, with a certificate made here for 127.0.0.1 by Debian's openssl (what an
     # owner would run, docs/server.md "HTTPS"); Node verifies the server against it.
     find_program(ARMD_OPENSSL openssl REQUIRED)

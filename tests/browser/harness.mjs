@@ -1,5 +1,6 @@
-// Starts a real `armd serve --sim` on a free port with its own database, and Debian's Chromium
-// through playwright-core, for the page's browser tests. Nothing here is mocked.
+// Starts a real `armd serve --sim` (or `armd serve --device` beside a real armsim) on a free port
+// with its own database, and Debian's Chromium through playwright-core, for the page's browser
+// tests. Nothing here is mocked.
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
 import { copyFile, mkdtemp, mkdir, readFile, rm } from 'node:fs/promises';
@@ -76,9 +77,36 @@ async function readApiToken(server) {
   return stored;
 }
 
+// A simulated board as its own program, the way a real one is its own device: `armsim` behind a
+// pty whose path is `link`. `args` choose the board (e.g. --bootloader HEX --firmware ELF).
+export async function startArmsim(args = []) {
+  const dir = await mkdtemp(join(tmpdir(), 'armd-armsim-'));
+  const link = join(dir, 'arm');
+  const child = spawn(required('ARMSIM_BIN'), ['--link', link, ...args], { cwd: dir, stdio: ['pipe', 'pipe', 'pipe'] });
+  let output = '';
+  child.stdout.on('data', (chunk) => { output += chunk; });
+  child.stderr.on('data', (chunk) => { output += chunk; });
+  const exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
+  await until('armsim to be ready', () => {
+    if (child.exitCode !== null) throw new Error(`armsim exited with ${child.exitCode}:\n${output}`);
+    return output.includes('"event":"ready"');
+  }, STARTUP_DEADLINE_MS, 100);
+  return { child, dir, link, exited, output: () => output };
+}
+
+export async function stopArmsim(sim) {
+  if (!sim) return;
+  if (sim.child.exitCode === null) {
+    sim.child.kill('SIGTERM');
+    await sim.exited;
+  }
+  await rm(sim.dir, { recursive: true, force: true });
+}
+
 // `tls`: { cert, key } serves HTTPS only; Node then trusts the certificate through
-// NODE_EXTRA_CA_CERTS, which ctest sets (it is read once, when Node starts).
-export async function startArmd({ tls } = {}) {
+// NODE_EXTRA_CA_CERTS, which ctest sets (it is read once, when Node starts). `device`: a port to
+// drive instead of armd's own simulator.
+export async function startArmd({ tls, device } = {}) {
   const dir = await mkdtemp(join(tmpdir(), 'armd-browser-'));
   const port = await freePort();
   const db = join(dir, 'armd.db');
@@ -86,8 +114,9 @@ export async function startArmd({ tls } = {}) {
   // they never write into the repository's config.
   const armConfig = join(dir, 'al5d.json');
   await copyFile(join(repoRoot, 'config', 'al5d.json'), armConfig);
-  const args = ['serve', '--sim', '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
-    '--web-root', config.webRoot(), '--time-factor', String(config.timeFactor())];
+  const board = device ? ['--device', device] : ['--sim', '--time-factor', String(config.timeFactor())];
+  const args = ['serve', ...board, '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
+    '--web-root', config.webRoot()];
   if (tls) args.push('--tls-cert', tls.cert, '--tls-key', tls.key);
   const child = spawn(config.armd(), args, {
     cwd: dir,

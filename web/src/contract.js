@@ -100,6 +100,10 @@ const SHAPES = {
   modes: { modes: 'array' },
   mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
   error: { code: 'string', message: 'string', field: 'string|absent' },
+  firmware: { shipped: 'object|null', shipped_error: 'string|null', board: 'object|null', flash: 'object' },
+  shippedImage: { version: 'string|null', bytes: 'integer' },
+  boardFirmware: { version: 'string' },
+  flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
 };
 
 export function readLink(raw, where = 'link') {
@@ -263,6 +267,24 @@ export function readModes(raw, where = 'GET /api/modes') {
 
 export function readBaseline(raw, where = 'POST /api/calibration/baseline') {
   return read(raw, where, SHAPES.baseline).baseline_mm;
+}
+
+// A flash (POST /api/firmware/flash, the `firmware` topic): its state, avrdude's step and how far
+// it is, and the outcome.
+export function readFlash(raw, where = 'firmware') {
+  const flash = read(raw, where, SHAPES.flash);
+  return { ...flash, error: flash.error && read(flash.error, `${where}.error`, SHAPES.error) };
+}
+
+// GET /api/firmware: the image this armd flashes, what the board last said it runs, the last flash.
+export function readFirmware(raw, where = 'GET /api/firmware') {
+  const firmware = read(raw, where, SHAPES.firmware);
+  return {
+    shipped: firmware.shipped && read(firmware.shipped, `${where}.shipped`, SHAPES.shippedImage),
+    shippedError: firmware.shipped_error,
+    board: firmware.board && read(firmware.board, `${where}.board`, SHAPES.boardFirmware),
+    flash: firmware.flash && readFlash(firmware.flash, `${where}.flash`),
+  };
 }
 
 // Every error answer: {"error": {code, message, field?}}, field naming the member at fault.

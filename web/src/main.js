@@ -18,12 +18,14 @@ import { mountEventLog } from './event-log.js';
 import { mountHistoryTable, loadHistory } from './history-table.js';
 import { mountStatsPanel } from './stats-panel.js';
 import { mountTeachPanel, loadPoses } from './teach-panel.js';
+import { mountFirmwarePanel, loadFirmware } from './firmware-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
   loadModes();
   loadPoses();
   loadHistory();
+  loadFirmware();
 }
 
 // When the server comes back (or the token is corrected) the model, poses and history may have
@@ -56,6 +58,7 @@ function start() {
   mountEventLog();
   mountStatsPanel();
   mountTeachPanel();
+  mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
   restoreLease();
@@ -65,6 +68,7 @@ function start() {
   loadArmModel();
   loadModes();
   loadPoses();
+  loadFirmware();
   reloadWhenBack();
 }
 

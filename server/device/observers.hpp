@@ -1,15 +1,14 @@
 #pragma once
-// Subscribers to one kind of event (job snapshots, sorted objects). Delivery is synchronous on
-// the io_context thread; a subscriber may unsubscribe, even itself, while being told.
+// Subscribers to one kind of event (job snapshots, sorted objects, flash progress). Delivery is
+// synchronous on the io_context thread; a subscriber may unsubscribe, even itself, while being
+// told.
 #include <functional>
 #include <list>
 #include <memory>
 
 #include "device/state_publisher.hpp"
 
-namespace armd::sorting {
-
-using device::Subscription;
+namespace armd::device {
 
 template <typename Event>
 class Observers {
@@ -35,4 +34,4 @@ private:
         std::make_shared<std::list<std::shared_ptr<Observer>>>();
 };
 
-}  // namespace armd::sorting
+}  // namespace armd::device
