@@ -32,6 +32,7 @@ set(ARMD_COMPONENTS
     server/sensor
     server/device
     server/flash
+    server/doctor
     server/motion
     server/store
     server/sorting

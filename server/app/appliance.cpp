@@ -124,6 +124,7 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
         flash::LinkHooks{.release_link = [this] { return release_link("released for a firmware flash"); },
                          .restore_link = [this](const std::string& port) { attach(port); }});
     domain_.firmware = firmware_.get();
+    domain_.board_settings = device_options(config_, options_.time_factor).settings;
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
     metrics_ = std::make_unique<routes::MetricsFeed>(server_->metrics(), domain_);

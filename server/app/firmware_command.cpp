@@ -33,18 +33,6 @@ const char* const kUsage =
 
 constexpr OptionSpec kOptions[] = {{"--device", 1}, {"--hex", 1}, {"--baud", 1}, {"--config", 1}, {"--help", 0}};
 
-Result<std::string> default_port() {
-    std::vector<std::string> usb;
-    for (const auto& port : device::list_ports()) {
-        if (port.usb) usb.push_back(port.path);
-    }
-    if (usb.size() == 1) return usb.front();
-    if (usb.empty()) return make_error("no_such_port", "no USB serial port found: plug the board in, or give --device");
-    std::string list;
-    for (const auto& path : usb) list += " " + path;
-    return make_error("usage", "several USB serial ports (" + list.substr(1) + "): give --device");
-}
-
 Result<flash::FlashRequest> flash_request(const ParsedArgs& args) {
     flash::FlashRequest request;
     request.hex = args.has("--hex") ? std::filesystem::path(args.value("--hex")) : shipped_firmware_image();
@@ -59,7 +47,7 @@ Result<flash::FlashRequest> flash_request(const ParsedArgs& args) {
     if (args.has("--device")) {
         request.port = std::string(args.value("--device"));
     } else {
-        auto port = default_port();
+        auto port = device::only_usb_port();
         if (!port) return port.error();
         request.port = *port;
     }

@@ -16,5 +16,6 @@ int run_workspace(Args args);
 int run_serve(Args args);
 int run_token(Args args);
 int run_firmware(Args args);
+int run_doctor(Args args);
 
 }  // namespace armd::app

@@ -36,4 +36,16 @@ std::vector<SerialPortInfo> list_ports() {
     return result;
 }
 
+Result<std::string> only_usb_port() {
+    std::vector<std::string> usb;
+    for (const auto& port : list_ports()) {
+        if (port.usb) usb.push_back(port.path);
+    }
+    if (usb.size() == 1) return usb.front();
+    if (usb.empty()) return make_error("no_such_port", "no USB serial port found: plug the board in, or give --device");
+    std::string list;
+    for (const auto& path : usb) list += " " + path;
+    return make_error("usage", "several USB serial ports (" + list.substr(1) + "): give --device");
+}
+
 }  // namespace armd::device

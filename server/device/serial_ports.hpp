@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "common/result.hpp"
+
 namespace armd::device {
 
 struct SerialPortInfo {
@@ -18,5 +20,9 @@ struct SerialPortInfo {
 };
 
 std::vector<SerialPortInfo> list_ports();
+
+// The board's port when the command line names none: the one USB serial port there is. Error
+// codes: "no_such_port" (none), "usage" (several, listed).
+Result<std::string> only_usb_port();
 
 }  // namespace armd::device

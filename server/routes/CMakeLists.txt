@@ -26,6 +26,6 @@ add_library(armd_routes STATIC
     time_text.cpp
     topics.cpp)
 target_link_libraries(armd_routes
-    PUBLIC armd_api armd_sorting armd_flash armd_device armd_motion armd_store armd_sensor armd_arm
+    PUBLIC armd_api armd_sorting armd_flash armd_doctor armd_device armd_motion armd_store armd_sensor armd_arm
            armd_common armd_log Boost::headers nlohmann_json::nlohmann_json)
 armd_warnings(armd_routes)

@@ -33,6 +33,7 @@ struct Domain {
     sorting::SortingService* sorting = nullptr;
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
     flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
+    device::BoardSettings board_settings;            // what the config says the board holds
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.
     nlohmann::json layout = nlohmann::json::object();

@@ -1,6 +1,7 @@
 // GET /api/firmware and POST /api/firmware/flash: the shipped image, the board's version, and
-// flashing it (progress on the `firmware` topic).
+// flashing it (progress on the `firmware` topic); GET /api/doctor: the board's checks.
 #include "api/schema.hpp"
+#include "doctor/board_checks.hpp"
 #include "routes/domain_json.hpp"
 #include "routes/http_errors.hpp"
 #include "routes/route_groups.hpp"
@@ -37,6 +38,22 @@ api::Response flash(Domain& d, api::RequestContext& ctx) {
     return api::json_response(flash_json(d.firmware->status()), 202);
 }
 
+// The board's checks on armd's own link (the port is this process's): nothing moves.
+boost::asio::awaitable<api::Response> doctor(Domain& d) {
+    if (d.firmware->busy()) co_return domain_error(make_error("flash_running", "the board is being flashed"));
+    doctor::Expectations expected;
+    expected.settings = d.board_settings;
+    if (const auto& shipped = d.firmware->shipped(); shipped) expected.firmware_version = shipped->version;
+    json checks = json::array();
+    bool all_ok = true;
+    for (const auto& check : co_await doctor::check_board(*d.device, expected)) {
+        checks.push_back({{"name", check.name}, {"ok", check.ok}, {"found", check.found},
+                          {"fix", check.ok ? json(nullptr) : json(check.fix)}});
+        all_ok = all_ok && check.ok;
+    }
+    co_return api::json_response({{"ok", all_ok}, {"checks", checks}});
+}
+
 }  // namespace
 
 void add_firmware_routes(api::Server& server, Domain& d) {
@@ -52,6 +69,17 @@ void add_firmware_routes(api::Server& server, Domain& d) {
                          .errors = {{409, {"job_running", "flash_running", "port_busy"}},
                                     {422, {"no_such_port", "permission_denied", "no_image", "bad_hex", "too_large", "wrong_mcu"}}}},
                         api::SyncHandler([&d](api::RequestContext& ctx) { return flash(d, ctx); }));
+    const json check = object({{"name", text({"board", "firmware", "reset_cause", "settings", "servos", "sensor"})},
+                               {"ok", boolean()},
+                               {"found", string()},
+                               {"fix", with_description(nullable(string()), "what to do, when not ok")}});
+    server.router().add("GET", "/api/doctor",
+                        {.summary = "The board's checks before a sort: firmware, reset cause, EEPROM settings, servos, "
+                                    "sensor; nothing moves",
+                         .access = api::Access::public_read,
+                         .response_schema = object({{"ok", boolean()}, {"checks", array(check)}}),
+                         .errors = {{409, {"flash_running"}}}},
+                        api::Handler([&d](api::RequestContext&) { return doctor(d); }));
 }
 
 }  // namespace armd::routes

@@ -25,6 +25,16 @@ TEST_F(Firmware, TheShippedImageAndTheBoardsVersionAreShown) {
     EXPECT_EQ(body["flash"]["state"], "idle");
 }
 
+TEST_F(Firmware, TheBoardsChecksPassOnTheSimulatedArm) {
+    const auto reply = server().get("/api/doctor");
+    ASSERT_EQ(reply.status, 200) << reply.body;
+    const auto body = json::parse(reply.body);
+    EXPECT_TRUE(body["ok"].get<bool>()) << body.dump(2);
+    std::vector<std::string> names;
+    for (const auto& check : body["checks"]) names.push_back(check["name"]);
+    EXPECT_EQ(names, (std::vector<std::string>{"board", "firmware", "reset_cause", "settings", "servos", "sensor"}));
+}
+
 TEST_F(Firmware, APortThatIsNotThereIsRefusedAtOnce) {
     const auto reply = post("/api/firmware/flash", {{"port", "/dev/ttyUSB-armd-none"}});
     ASSERT_EQ(reply.status, 422) << reply.body;

@@ -1,7 +1,8 @@
 // Flashing from the page: a simulated BotBoarduino as its own program (armsim running the
 // Arduino bootloader Debian ships, with armd's firmware in its flash, in simavr), `armd serve
 // --device` on its port, and the page's Firmware panel flashing the shipped image through real
-// avrdude while it shows the progress. The board restarts into the image and the link comes back.
+// avrdude while it shows the progress. The board restarts into the image, the link comes back,
+// and the board's checks pass.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startArmd, stopArmd, startArmsim, stopArmsim, api, launchBrowser, openPage, pageContractViolations, screenshot, until } from './harness.mjs';
@@ -42,7 +43,14 @@ test('the Firmware panel flashes the board and shows each step until the board r
   // A flash takes ~5 s of avrdude; a failure says what the page and the server saw.
   await page.locator('#flash-state', { hasText: /^writing \d+ % at 57600 baud$/ }).waitFor({ timeout: 30000 }).catch(async (error) => {
     const states = await page.evaluate(() => window.flashStates.join(' | '));
-    const firmware = await api(server, 'GET', '/api/firmware');
+    // The board's checks, after the flash: every one passes, and the page lists them.
+  await page.locator('#doctor-run').click();
+  await page.locator('#doctor-summary', { hasText: 'every check passed' }).waitFor({ timeout: 30000 });
+  const marks = await page.locator('#doctor-checks li').evaluateAll((items) => items.map((li) => `${li.dataset.name}:${li.dataset.ok}`));
+  assert.deepEqual(marks, ['board', 'firmware', 'reset_cause', 'settings', 'servos', 'sensor'].map((name) => `${name}:true`));
+  await screenshot(page, 'firmware-checks');
+
+  const firmware = await api(server, 'GET', '/api/firmware');
     throw new Error(`${error.message}\nthe page showed: ${states}\nGET /api/firmware: ${firmware.text}`);
   });
   await screenshot(page, 'firmware-flashing');
@@ -53,6 +61,13 @@ test('the Firmware panel flashes the board and shows each step until the board r
   assert.ok(seen.some((text) => text.startsWith('verifying')), seen.join(' | '));
   await until('the link up again', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok', 30000);
   await screenshot(page, 'firmware-flashed');
+
+  // The board's checks, after the flash: every one passes, and the page lists them.
+  await page.locator('#doctor-run').click();
+  await page.locator('#doctor-summary', { hasText: 'every check passed' }).waitFor({ timeout: 30000 });
+  const marks = await page.locator('#doctor-checks li').evaluateAll((items) => items.map((li) => `${li.dataset.name}:${li.dataset.ok}`));
+  assert.deepEqual(marks, ['board', 'firmware', 'reset_cause', 'settings', 'servos', 'sensor'].map((name) => `${name}:true`));
+  await screenshot(page, 'firmware-checks');
 
   const firmware = await api(server, 'GET', '/api/firmware');
   assert.equal(firmware.status, 200);

@@ -77,31 +77,40 @@ async function readApiToken(server) {
   return stored;
 }
 
-// A simulated board as its own program, the way a real one is its own device: `armsim` behind a
-// pty whose path is `link`. `args` choose the board (e.g. --bootloader HEX --firmware ELF).
-export async function startArmsim(args = []) {
-  const dir = await mkdtemp(join(tmpdir(), 'armd-armsim-'));
-  const link = join(dir, 'arm');
-  const child = spawn(required('ARMSIM_BIN'), ['--link', link, ...args], { cwd: dir, stdio: ['pipe', 'pipe', 'pipe'] });
+// A program of ours in its own directory, its output collected and its exit awaitable.
+function startProgram(program, args, dir, stdin = 'ignore') {
+  const child = spawn(program, args, { cwd: dir, stdio: [stdin, 'pipe', 'pipe'] });
   let output = '';
   child.stdout.on('data', (chunk) => { output += chunk; });
   child.stderr.on('data', (chunk) => { output += chunk; });
   const exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
-  await until('armsim to be ready', () => {
-    if (child.exitCode !== null) throw new Error(`armsim exited with ${child.exitCode}:\n${output}`);
-    return output.includes('"event":"ready"');
-  }, STARTUP_DEADLINE_MS, 100);
-  return { child, dir, link, exited, output: () => output };
+  return { child, dir, exited, output: () => output };
 }
 
-export async function stopArmsim(sim) {
-  if (!sim) return;
-  if (sim.child.exitCode === null) {
-    sim.child.kill('SIGTERM');
-    await sim.exited;
+async function stopProgram(running) {
+  if (!running) return;
+  if (running.child.exitCode === null) {
+    running.child.kill('SIGTERM');
+    await running.exited;
   }
-  await rm(sim.dir, { recursive: true, force: true });
+  await rm(running.dir, { recursive: true, force: true });
 }
+
+// A simulated board as its own program, the way a real one is its own device: `armsim` behind a
+// pty whose path is `link`. `args` choose the board (e.g. --bootloader HEX --firmware ELF). Its
+// stdin stays open: armsim takes control requests there.
+export async function startArmsim(args = []) {
+  const dir = await mkdtemp(join(tmpdir(), 'armd-armsim-'));
+  const link = join(dir, 'arm');
+  const sim = { ...startProgram(required('ARMSIM_BIN'), ['--link', link, ...args], dir, 'pipe'), link };
+  await until('armsim to be ready', () => {
+    if (sim.child.exitCode !== null) throw new Error(`armsim exited with ${sim.child.exitCode}:\n${sim.output()}`);
+    return sim.output().includes('"event":"ready"');
+  }, STARTUP_DEADLINE_MS, 100);
+  return sim;
+}
+
+export const stopArmsim = stopProgram;
 
 // `tls`: { cert, key } serves HTTPS only; Node then trusts the certificate through
 // NODE_EXTRA_CA_CERTS, which ctest sets (it is read once, when Node starts). `device`: a port to
@@ -118,18 +127,10 @@ export async function startArmd({ tls, device } = {}) {
   const args = ['serve', ...board, '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
     '--web-root', config.webRoot()];
   if (tls) args.push('--tls-cert', tls.cert, '--tls-key', tls.key);
-  const child = spawn(config.armd(), args, {
-    cwd: dir,
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
-  let output = '';
-  child.stdout.on('data', (chunk) => { output += chunk; });
-  child.stderr.on('data', (chunk) => { output += chunk; });
-  const server = { child, dir, db, port, url: `${tls ? 'https' : 'http'}://127.0.0.1:${port}`, output: () => output, token: null };
-  const exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
-  server.exited = exited;
+  const server = { ...startProgram(config.armd(), args, dir), db, port, url: `${tls ? 'https' : 'http'}://127.0.0.1:${port}`, token: null };
+  const { child } = server;
   await until('armd to answer /api/openapi.json', async () => {
-    if (child.exitCode !== null) throw new Error(`armd exited with ${child.exitCode}:\n${output}`);
+    if (child.exitCode !== null) throw new Error(`armd exited with ${child.exitCode}:\n${server.output()}`);
     const response = await fetch(`${server.url}/api/openapi.json`);
     return response.ok;
   }, STARTUP_DEADLINE_MS, 200);
@@ -138,14 +139,7 @@ export async function startArmd({ tls, device } = {}) {
   return server;
 }
 
-export async function stopArmd(server) {
-  if (!server) return;
-  if (server.child.exitCode === null) {
-    server.child.kill('SIGTERM');
-    await server.exited;
-  }
-  await rm(server.dir, { recursive: true, force: true });
-}
+export const stopArmd = stopProgram;
 
 // A REST call as a script would make it: token, optional lease, the server's own Origin.
 export async function api(server, method, path, { body, lease } = {}) {

@@ -13,8 +13,7 @@ if(DEFINED ARMFW_HEX)
     armd_warnings(armd_flash_tests)
     gtest_discover_tests(armd_flash_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS flash)
 
-    # RUN_SERIAL, as the device suite's simavr tests: the bootloader's time-out is counted in
-    # cycles, and avrdude's in wall time.
+    # Serial: the bootloader's time-out is counted in cycles, and avrdude's in wall time.
     add_executable(armd_flash_sim_tests flash_sim_test.cpp)
     target_link_libraries(armd_flash_sim_tests PRIVATE armd_flash armd_sim GTest::gtest_main)
     target_compile_definitions(armd_flash_sim_tests PRIVATE
@@ -22,8 +21,5 @@ if(DEFINED ARMFW_HEX)
         ARDUINO_BOOTLOADER_HEX="${ARMD_ARDUINO_BOOTLOADER}")
     add_dependencies(armd_flash_sim_tests armfw)
     armd_warnings(armd_flash_sim_tests)
-    gtest_discover_tests(armd_flash_sim_tests DISCOVERY_TIMEOUT 60 TEST_LIST armd_flash_sim_tests_found)
-    set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/armd_flash_sim_tests_labels.cmake)
-    file(WRITE ${labels_script} "set_tests_properties(\${armd_flash_sim_tests_found} PROPERTIES LABELS \"flash;sim\" RUN_SERIAL TRUE)\n")
-    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
+    armd_discover_simavr_tests(armd_flash_sim_tests "flash;sim")
 endif()

@@ -103,6 +103,8 @@ const SHAPES = {
   firmware: { shipped: 'object|null', shipped_error: 'string|null', board: 'object|null', flash: 'object' },
   shippedImage: { version: 'string|null', bytes: 'integer' },
   boardFirmware: { version: 'string' },
+  doctor: { ok: 'boolean', checks: 'array' },
+  check: { name: 'string', ok: 'boolean', found: 'string', fix: 'string|null' },
   flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
 };
 
@@ -285,6 +287,12 @@ export function readFirmware(raw, where = 'GET /api/firmware') {
     board: firmware.board && read(firmware.board, `${where}.board`, SHAPES.boardFirmware),
     flash: firmware.flash && readFlash(firmware.flash, `${where}.flash`),
   };
+}
+
+// GET /api/doctor: the board's checks, each with what it found and, when it failed, what to do.
+export function readDoctor(raw, where = 'GET /api/doctor') {
+  const doctor = read(raw, where, SHAPES.doctor);
+  return { ok: doctor.ok === true, checks: (doctor.checks ?? []).map((check, i) => read(check, `${where}.checks[${i}]`, SHAPES.check)) };
 }
 
 // Every error answer: {"error": {code, message, field?}}, field naming the member at fault.

@@ -1,12 +1,12 @@
-// The board's firmware: what it runs, what this armd ships, and flashing it through the
-// bootloader with progress from the `firmware` topic.
-import { $ } from './dom.js';
+// The board's firmware: what it runs, what this armd ships, flashing it through the bootloader
+// with progress from the `firmware` topic, and the board's checks (GET /api/doctor).
+import { $, el } from './dom.js';
 import * as api from './api-client.js';
 import * as store from './store.js';
 import { command } from './command.js';
 import { refreshControls } from './controls.js';
 import { onTopic } from './ws-stream.js';
-import { readFirmware, readFlash } from './contract.js';
+import { readDoctor, readFirmware, readFlash } from './contract.js';
 import { showError, showInfo } from './notices.js';
 
 const PHASE_WORDS = { connecting: 'reaching the bootloader', writing: 'writing', verifying: 'verifying' };
@@ -62,8 +62,25 @@ async function startFlash() {
   if (answer) showFlash(readFlash(answer, 'POST /api/firmware/flash'));
 }
 
+async function runDoctor() {
+  $('#doctor-summary').textContent = 'checking…';
+  const answer = await command('Check the arm', 'GET', '/api/doctor');
+  if (!answer) {
+    $('#doctor-summary').textContent = '';
+    return;
+  }
+  const doctor = readDoctor(answer);
+  const failed = doctor.checks.filter((check) => !check.ok).length;
+  $('#doctor-summary').textContent = doctor.ok ? 'every check passed' : `${failed} of ${doctor.checks.length} checks failed`;
+  $('#doctor-summary').dataset.ok = String(doctor.ok);
+  $('#doctor-checks').replaceChildren(...doctor.checks.map((check) => el('li', { dataset: { ok: String(check.ok), name: check.name } },
+    el('span', { class: 'check-mark', text: check.ok ? '✓' : '✗' }), ` ${check.name}: ${check.found}`,
+    check.fix ? el('div', { class: 'hint', text: `→ ${check.fix}` }) : null)));
+}
+
 export function mountFirmwarePanel() {
   $('#flash-start').addEventListener('click', startFlash);
+  $('#doctor-run').addEventListener('click', runDoctor);
   // The board's version comes with its banner: asked again each time the link comes up.
   let wasReady = false;
   store.on('link', (link) => {

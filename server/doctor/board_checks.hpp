@@ -1,0 +1,34 @@
+#pragma once
+// `armd doctor`: is this board ready to sort? Each check says what it found and, when it fails,
+// what to do. Nothing here moves the arm: the board is asked for its banner, settings, status and
+// sensor readings only.
+#include <boost/asio/awaitable.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "device/board_settings.hpp"
+#include "device/device.hpp"
+
+namespace armd::doctor {
+
+struct Check {
+    std::string name;   // port, board, firmware, reset_cause, settings, servos, sensor
+    bool ok = false;
+    std::string found;  // what the check saw
+    std::string fix;    // what to do, when not ok
+};
+
+struct Expectations {
+    std::optional<std::string> firmware_version;  // the image this armd ships
+    device::BoardSettings settings;               // what the config says the board should hold
+};
+
+// The port, before anything opens it (an open resets the board): there, accessible, free.
+Check check_port(const std::string& port);
+
+// The board checks on a device that is connecting or connected. A board that does not come up
+// ends the list there: its other checks could only fail for the same reason.
+boost::asio::awaitable<std::vector<Check>> check_board(device::Device& device, const Expectations& expected);
+
+}  // namespace armd::doctor
