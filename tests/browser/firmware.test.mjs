@@ -43,14 +43,7 @@ test('the Firmware panel flashes the board and shows each step until the board r
   // A flash takes ~5 s of avrdude; a failure says what the page and the server saw.
   await page.locator('#flash-state', { hasText: /^writing \d+ % at 57600 baud$/ }).waitFor({ timeout: 30000 }).catch(async (error) => {
     const states = await page.evaluate(() => window.flashStates.join(' | '));
-    // The board's checks, after the flash: every one passes, and the page lists them.
-  await page.locator('#doctor-run').click();
-  await page.locator('#doctor-summary', { hasText: 'every check passed' }).waitFor({ timeout: 30000 });
-  const marks = await page.locator('#doctor-checks li').evaluateAll((items) => items.map((li) => `${li.dataset.name}:${li.dataset.ok}`));
-  assert.deepEqual(marks, ['board', 'firmware', 'reset_cause', 'settings', 'servos', 'sensor'].map((name) => `${name}:true`));
-  await screenshot(page, 'firmware-checks');
-
-  const firmware = await api(server, 'GET', '/api/firmware');
+    const firmware = await api(server, 'GET', '/api/firmware');
     throw new Error(`${error.message}\nthe page showed: ${states}\nGET /api/firmware: ${firmware.text}`);
   });
   await screenshot(page, 'firmware-flashing');
