@@ -99,7 +99,8 @@ json ir_json(const device::IrSample& sample) {
             {"volts", rounded(sample.volts, 0.0001)},
             {"distance_mm", rounded(sample.distance.distance_m * 1000, 0.1)},
             {"t_ms", sample.board_time_ms},
-            {"ambiguous", sample.distance.range != sensor::Range::in_range}};
+            {"ambiguous", sample.distance.range != sensor::Range::in_range},
+            {"range", std::string(sensor::to_string(sample.distance.range))}};
 }
 
 json latest_ir_json(const device::DeviceState& state) {

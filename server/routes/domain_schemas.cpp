@@ -61,7 +61,11 @@ void add_device(api::Router& r) {
                                      {"volts", number("V")},
                                      {"distance_mm", number("mm")},
                                      {"t_ms", integer("ms")},
-                                     {"ambiguous", boolean()}}));
+                                     {"ambiguous", with_description(boolean(), "range is not in_range: distance_mm is not a measurement")},
+                                     {"range", with_description(text({"in_range", "near_ambiguous", "beyond_far", "above_peak"}),
+                                                                "near_ambiguous: closer than ~10 cm, where two distances give this "
+                                                                "voltage; beyond_far: nothing within the curve's far end; "
+                                                                "above_peak: stronger than the curve's peak (~6 cm)")}}));
 }
 
 void add_jobs(api::Router& r) {

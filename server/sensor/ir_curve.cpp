@@ -4,6 +4,16 @@
 #include <string>
 
 namespace armd::sensor {
+
+std::string_view to_string(Range range) {
+    switch (range) {
+    case Range::in_range: return "in_range";
+    case Range::near_ambiguous: return "near_ambiguous";
+    case Range::beyond_far: return "beyond_far";
+    case Range::above_peak: return "above_peak";
+    }
+    return "in_range";
+}
 namespace {
 
 double lerp(const CurvePoint& a, const CurvePoint& b, double distance_m) {

@@ -3,6 +3,7 @@
 // near 6-7 cm and then falls monotonically over the rated 10-80 cm range, so one voltage can mean
 // two distances below the peak: readings there are flagged, never trusted (ERRATA: the paper's
 // "greater voltage, greater distance" is wrong).
+#include <string_view>
 #include <vector>
 
 #include "common/result.hpp"
@@ -20,6 +21,7 @@ enum class Range {
     beyond_far,      // weaker than the curve's far end: farther than the table reaches
     above_peak       // stronger than the curve's peak: no distance gives it
 };
+std::string_view to_string(Range range);
 
 struct DistanceReading {
     double distance_m;  // on the far branch; the far end for beyond_far, the peak for above_peak

@@ -22,7 +22,7 @@ TEST_F(Routes, StatusCarriesEveryPartThePageReads) {
     EXPECT_TRUE(status["lease"]["held"].get<bool>());
     EXPECT_TRUE(eventually([&] { return server().get("/api/status").json()["ir"].is_object(); }));
     const auto ir = server().get("/api/status").json()["ir"];
-    for (const char* key : {"raw", "volts", "distance_mm", "t_ms", "ambiguous"}) EXPECT_TRUE(ir.contains(key)) << key;
+    for (const char* key : {"raw", "volts", "distance_mm", "t_ms", "ambiguous", "range"}) EXPECT_TRUE(ir.contains(key)) << key;
 }
 
 TEST_F(Routes, PoseFollowsTheJointsThroughForwardKinematics) {

@@ -77,7 +77,7 @@ const SHAPES = {
   joint: { name: 'string', angle_deg: 'number|null', pulse_us: 'number', min_deg: 'number', max_deg: 'number', moving: 'boolean' },
   gripper: { opening_mm: 'number|null', pulse_us: 'number', min_mm: 'number', max_mm: 'number', moving: 'boolean' },
   pose: { x_mm: 'number', y_mm: 'number', z_mm: 'number', pitch_deg: 'number', roll_deg: 'number' },
-  ir: { raw: 'number', volts: 'number', distance_mm: 'number', t_ms: 'number', ambiguous: 'boolean' },
+  ir: { raw: 'number', volts: 'number', distance_mm: 'number', t_ms: 'number', ambiguous: 'boolean', range: 'string' },
   job: { id: 'integer', mode: 'integer', status: 'string', step: 'string', message: 'string', count: 'integer|null', counts: 'object', started_at: 'string' },
   lease: { held: 'boolean', holder: 'string|absent', expires_in_ms: 'integer|absent' },
   leaseGrant: { lease_id: 'string', state: 'object' },

@@ -47,6 +47,13 @@ function classify(distance, thresholds) {
   return distance < thresholds.baseline_mm - 5 ? 'short object' : 'empty area';
 }
 
+// What a reading outside the sensor's measuring range means, by the server's `range`.
+const RANGE_WORDS = {
+  near_ambiguous: 'closer than ~10 cm: the reading is ambiguous',
+  beyond_far: "beyond the sensor's far end: nothing within ~80 cm",
+  above_peak: "stronger than the sensor's peak: closer than ~6 cm",
+};
+
 function showReading(ir) {
   if (!ir) return;
   const thresholds = store.get('thresholds') ?? {};
@@ -54,6 +61,7 @@ function showReading(ir) {
   $('#ir-detail').textContent = `${fmt(ir.volts, 3, 'V')} · ADC ${ir.raw ?? '—'}`;
   $('#ir-class').textContent = classify(ir.distance_mm, thresholds);
   $('#ir-ambiguous').hidden = !ir.ambiguous;
+  $('#ir-ambiguous').textContent = RANGE_WORDS[ir.range] ?? RANGE_WORDS.near_ambiguous;
 }
 
 function addSample(ir) {
