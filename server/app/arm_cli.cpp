@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/serve_options.hpp"
 #include "arm/config_loader.hpp"
-#include "common/resource_path.hpp"
 #include "arm/servo_calibration.hpp"
 
 namespace armd::app {
@@ -13,19 +13,17 @@ namespace {
 
 const std::vector<OptionSpec> kCommonOptions = {{"--json", 0}, {"--config", 1}, {"--help", 0}};
 
-std::filesystem::path default_config() { return resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG); }
-
 std::string config_path(const ParsedArgs& args) {
     if (args.has("--config")) return std::string(args.value("--config"));
     if (const char* env = std::getenv("ARMD_CONFIG"); env != nullptr && *env != '\0') return env;
-    return default_config().string();
+    return shipped_arm_config().string();
 }
 
 void print_usage(const ArmCommand& command, std::ostream& out) {
     out << "usage: armd " << command.name << ' ' << command.usage << "\n"
         << "common options: --json (machine-readable output), --config FILE (default "
            "$ARMD_CONFIG, else "
-        << default_config().string() << ")\n";
+        << shipped_arm_config().string() << ")\n";
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include "app/cli_args.hpp"
 #include "app/serve_options.hpp"
 #include "app/subcommands.hpp"
-#include "common/resource_path.hpp"
 #include "device/serial_ports.hpp"
 #include "doctor/board_checks.hpp"
 #include "flash/firmware_image.hpp"
@@ -69,7 +68,7 @@ int run_doctor(Args args) {
         return port.error().code == "usage" ? 2 : 1;
     }
     const std::filesystem::path config_file = parsed->has("--config") ? std::filesystem::path(parsed->value("--config"))
-                                                                      : resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG);
+                                                                      : shipped_arm_config();
     auto config = load_app_config(config_file);
     if (!config) {
         std::cerr << "armd doctor: " << config.error().message << '\n';

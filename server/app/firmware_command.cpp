@@ -10,7 +10,6 @@
 #include "app/cli_args.hpp"
 #include "app/serve_options.hpp"
 #include "app/subcommands.hpp"
-#include "common/resource_path.hpp"
 #include "device/serial_ports.hpp"
 #include "flash/board_check.hpp"
 #include "flash/firmware_flash.hpp"
@@ -123,7 +122,7 @@ int run_firmware(Args args) {
         return request.error().code == "usage" ? 2 : 1;
     }
     const std::filesystem::path config = parsed->has("--config") ? std::filesystem::path(parsed->value("--config"))
-                                                                 : resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG);
+                                                                 : shipped_arm_config();
     asio::io_context io;
     int status = 1;
     asio::co_spawn(io, flash_and_check(std::move(*request), config), [&](std::exception_ptr e, int code) {

@@ -119,6 +119,8 @@ Status check_tls_pair(const ServeOptions& o) {
 
 }  // namespace
 
+std::filesystem::path shipped_arm_config() { return resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG); }
+
 std::filesystem::path shipped_firmware_image() {
     const auto image = resource_path("firmware/armfw.hex", ARMD_DEFAULT_FIRMWARE_HEX);
     return std::filesystem::is_regular_file(image) ? image : std::filesystem::path();
@@ -129,7 +131,7 @@ namespace {
 void fill_defaults(ServeOptions& o) {
     if (o.db.empty()) o.db = default_db();
     if (o.token_file.empty()) o.token_file = o.db.string() + ".token";
-    if (o.config.empty()) o.config = resource_path("config/al5d.json", ARMD_DEFAULT_CONFIG);
+    if (o.config.empty()) o.config = shipped_arm_config();
     if (o.scenario.empty()) o.scenario = resource_path("config/scenarios/default.json", ARMD_DEFAULT_SCENARIO);
     if (o.firmware_hex.empty()) o.firmware_hex = shipped_firmware_image();
     if (o.web_root.empty()) {

@@ -43,6 +43,8 @@ Result<ServeOptions> parse_serve_options(Args args);
 // `armd token`'s: only --db, --token-file, --listen and the TLS pair (and --help), with serve's
 // defaults.
 Result<ServeOptions> parse_token_options(Args args);
+// The arm config that ships with armd, installed or in the checkout.
+std::filesystem::path shipped_arm_config();
 // armd's own firmware image: installed beside the program, or in the build tree; empty when
 // this build has none (configured with -DARMD_FIRMWARE=OFF).
 std::filesystem::path shipped_firmware_image();
