@@ -2,16 +2,17 @@
 
 #include <boost/asio/write.hpp>
 #include <cerrno>
+#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/inotify.h>
 #include <system_error>
 #include <termios.h>
 #include <unistd.h>
+#include <utility>
 
 namespace armd::sim {
 namespace {
-
-constexpr auto kWatchPeriod = std::chrono::milliseconds(5);
 
 [[noreturn]] void fail(const char* what) { throw std::system_error(errno, std::generic_category(), what); }
 
@@ -33,6 +34,11 @@ bool slave_held(int master) {
     pollfd p{master, POLLIN, 0};
     return ::poll(&p, 1, 0) >= 0 && !(p.revents & POLLHUP);
 }
+
+// inotify merges an event into an identical one still unread: two opens (or closes) in one
+// stall of the loop arrive as one. What the count then gets wrong, the level corrects, once it
+// has disagreed for two checks with no event between.
+constexpr auto kLevelCheck = std::chrono::milliseconds(5);
 
 // On Linux the master's termios calls act on the slave's settings, which outlive its close.
 bool hangs_up_on_close(int master) {
@@ -62,7 +68,7 @@ std::optional<std::uint32_t> PtyPort::client_baud() const {
 }
 
 PtyPort::PtyPort(boost::asio::io_context& io, std::optional<std::filesystem::path> link)
-    : io_(io), link_(std::move(link)), watch_timer_(io) {
+    : io_(io), link_(std::move(link)), level_timer_(io) {
     create();
 }
 
@@ -83,7 +89,13 @@ void PtyPort::create() {
     master_.emplace(io_, master);
     master_fd_ = master;
     master_->non_blocking(true);
+    // Watched from after make_raw's own open: every open and close from here on is a client's.
+    const int events = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    if (events < 0) fail("inotify_init1");
+    openers_.emplace(io_, events);
+    if (::inotify_add_watch(events, slave_path_.c_str(), IN_OPEN | IN_CLOSE) < 0) fail("inotify_add_watch");
     dtr_ = false;
+    clients_ = 0;
     ++generation_;
     if (link_) {
         std::error_code ignored;
@@ -91,10 +103,11 @@ void PtyPort::create() {
         std::filesystem::create_symlink(slave_path_, *link_);
     }
     watch();
+    check_level();
 }
 
 void PtyPort::destroy() {
-    watch_timer_.cancel();
+    level_timer_.cancel();
     ++generation_;
     writes_.clear();
     writing_ = false;
@@ -103,36 +116,83 @@ void PtyPort::destroy() {
         master_->close(ignored);
         master_.reset();
         master_fd_ = -1;
+        openers_->close(ignored);
+        openers_.reset();
     }
+    reading_ = rearm_ = false;
     if (open_) client_left();
 }
 
 void PtyPort::watch() {
-    watch_timer_.expires_after(kWatchPeriod);
-    watch_timer_.async_wait([this, generation = generation_](boost::system::error_code ec) {
+    openers_->async_read_some(boost::asio::buffer(events_), [this, generation = generation_](auto ec, std::size_t n) {
         if (ec || generation != generation_) return;
-        if (!open_ && slave_held(master_->native_handle())) {
-            open_ = true;
-            if (!dtr_ && handlers_.reset_pulse) handlers_.reset_pulse();
-            dtr_ = true;
-            start_read();
-        } else if (open_ && !slave_held(master_->native_handle())) {
-            client_left();
+        for (std::size_t at = 0; at + sizeof(inotify_event) <= n;) {
+            inotify_event event{};
+            std::memcpy(&event, events_.data() + at, sizeof event);
+            on_opener(event.mask);
+            at += sizeof(inotify_event) + event.len;
         }
         watch();
     });
 }
 
-void PtyPort::start_read() {
-    master_->async_read_some(boost::asio::buffer(buffer_), [this, generation = generation_](auto ec, std::size_t n) {
-        if (generation != generation_ || !open_) return;
-        if (ec) {
-            // EIO: the last slave descriptor closed.
-            client_left();
-            return;
+// Each open of the slave and each final close of what it opened, in order, however late this
+// process gets to them: a close and a reopen in one stall of the simulator's loop are still a
+// DTR fall and rise.
+void PtyPort::on_opener(std::uint32_t mask) {
+    level_disagrees_ = 0;
+    if (mask & IN_OPEN) {
+        if (++clients_ > 1) return;
+        if (!dtr_ && handlers_.reset_pulse) handlers_.reset_pulse();
+        client_came();
+    } else if (mask & IN_CLOSE) {
+        if (clients_ == 0 || --clients_ > 0) return;
+        client_left();
+    }
+}
+
+void PtyPort::client_came() {
+    open_ = true;
+    dtr_ = true;
+    // A read still pending from the last client may yet end in its EIO: it starts again then.
+    if (reading_) rearm_ = true;
+    else start_read();
+}
+
+// A client whose open was merged into another's is found here, and comes without a reset: the
+// line never went down for it.
+void PtyPort::check_level() {
+    level_timer_.expires_after(kLevelCheck);
+    level_timer_.async_wait([this, generation = generation_](boost::system::error_code ec) {
+        if (ec || generation != generation_) return;
+        const bool held = slave_held(master_fd_);
+        if (held == (clients_ > 0)) {
+            level_disagrees_ = 0;
+        } else if (++level_disagrees_ >= 2) {
+            level_disagrees_ = 0;
+            clients_ = held ? 1 : 0;
+            if (held) client_came();
+            else client_left();
         }
-        if (handlers_.received) handlers_.received({buffer_.data(), n});
-        start_read();
+        check_level();
+    });
+}
+
+void PtyPort::start_read() {
+    if (reading_) return;
+    reading_ = true;
+    master_->async_read_some(boost::asio::buffer(buffer_), [this, generation = generation_](auto ec, std::size_t n) {
+        if (generation != generation_) return;
+        reading_ = false;
+        const bool rearm = std::exchange(rearm_, false);
+        // Bytes a client wrote are on the line even if it has closed since. EIO: no client
+        // held the slave when this read ran; the opener watch reports its return.
+        if (!ec) {
+            if (handlers_.received) handlers_.received({buffer_.data(), n});
+            start_read();
+        } else if (rearm && open_) {
+            start_read();
+        }
     });
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// The simulator's pseudo-terminal. A pty master cannot be told when its slave is opened, but
-// poll() reports POLLHUP while no process holds the slave: the port watches that to see a
-// client come and go. It models the DTR line of a USB serial adapter, which is what resets an
+// The simulator's pseudo-terminal. A pty master is not told when its slave is opened or closed,
+// so the port watches the slave's device node with inotify, whose open and close events queue
+// in order: a client that closes and reopens while the simulator is busy is still seen to go
+// and come back (polling the master for POLLHUP missed exactly that on a loaded host, and with
+// it the reset that enters the bootloader). It models the DTR line of a USB serial adapter, which is what resets an
 // Arduino: the line rises when a client opens the port (the board resets) and falls when the
 // last client closes it, unless the client cleared HUPCL in the port's termios (`stty -hupcl`),
 // which the master reads as the slave's. A client that comes back to a port whose DTR stayed up
@@ -38,6 +40,9 @@ private:
     void create();
     void destroy();
     void watch();
+    void on_opener(std::uint32_t mask);
+    void client_came();
+    void check_level();
     void start_read();
     void client_left();
     void pump_writes();
@@ -46,13 +51,19 @@ private:
     std::optional<std::filesystem::path> link_;
     std::optional<boost::asio::posix::stream_descriptor> master_;
     int master_fd_ = -1;  // master_'s, for reading the line's settings from const members
-    boost::asio::steady_timer watch_timer_;
+    std::optional<boost::asio::posix::stream_descriptor> openers_;  // inotify on the slave
+    alignas(4) std::array<char, 1024> events_{};
+    boost::asio::steady_timer level_timer_;
+    int level_disagrees_ = 0;
     std::string slave_path_;
     PortHandlers handlers_;
     std::array<char, 512> buffer_{};
     std::deque<std::string> writes_;
     bool writing_ = false;
     bool open_ = false;
+    bool reading_ = false;
+    bool rearm_ = false;
+    int clients_ = 0;  // open descriptions of the slave
     bool unplugged_ = false;
     bool dtr_ = false;
     std::uint64_t generation_ = 0;  // handlers of a destroyed master are stale

@@ -1,5 +1,6 @@
 #include <boost/asio/posix/stream_descriptor.hpp>
 #include <libserialport.h>
+#include <fcntl.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -58,7 +59,7 @@ Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor exe
     // Exclusive: a second opener (another armd, a terminal program) would steal replies.
     if (::ioctl(fd, TIOCEXCL) != 0) return make_error("open_failed", path + ": cannot get exclusive access");
     if (!keep_dtr_on_close(fd)) return make_error("open_failed", path + ": cannot clear HUPCL");
-    const int duplicate = ::dup(fd);
+    const int duplicate = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
     if (duplicate < 0) return make_error("open_failed", path + ": dup failed");
     boost::asio::posix::stream_descriptor stream(executor, duplicate);
     return std::unique_ptr<ByteStream>(std::make_unique<SerialStream>(std::move(port), std::move(stream), path));

@@ -8,5 +8,5 @@ add_library(armd_flash
     firmware_flash.cpp
     firmware_image.cpp
     serial_port_access.cpp)
-target_link_libraries(armd_flash PUBLIC armd_common armd_device Boost::headers)
+target_link_libraries(armd_flash PUBLIC armd_common armd_device Boost::headers PRIVATE armd_log)
 armd_warnings(armd_flash)

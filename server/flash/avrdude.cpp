@@ -16,6 +16,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "common/log.hpp"
+
 extern char** environ;
 
 namespace armd::flash {
@@ -236,7 +238,14 @@ asio::awaitable<Status> run_avrdude(AvrdudeRequest request, ProgressFn progress)
     const int code = co_await exit_status(child->pid);
     watch->finish();
     if (watch->stopped) co_return *watch->stopped;
-    if (code != 0) co_return classify_avrdude_failure(reader.text(), request);
+    if (code != 0) {
+        // Its own words, for whoever reads the log of a flash that failed.
+        const std::string& text = reader.text();
+        log::warn("flash.avrdude_failed", {{"port", request.port}, {"baud", static_cast<long long>(request.baud)},
+                                           {"exit", static_cast<long long>(code)},
+                                           {"output", text.substr(text.size() > 1500 ? text.size() - 1500 : 0)}});
+        co_return classify_avrdude_failure(text, request);
+    }
     co_return Ok{};
 }
 

@@ -48,9 +48,6 @@ std::optional<std::string> holder(dev_t device, pid_t self) {
     return std::nullopt;
 }
 
-// The simulator's pty sees a client come and go by polling every 5 ms; a real port's DTR follows
-// at once. Held open this long, both see it.
-constexpr auto kHold = std::chrono::milliseconds(50);
 constexpr auto kLow = std::chrono::milliseconds(250);
 
 boost::asio::awaitable<void> pause(std::chrono::milliseconds duration) {
@@ -69,7 +66,6 @@ boost::asio::awaitable<Status> drop_dtr(const fs::path& port) {
         tio.c_cflag |= HUPCL;
         set = ::tcsetattr(fd, TCSANOW, &tio) == 0;
     }
-    co_await pause(kHold);
     ::close(fd);
     if (!set) co_return make_error("open_failed", port.string() + ": not a serial port (its settings cannot be set)");
     co_await pause(kLow);

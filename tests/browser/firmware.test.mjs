@@ -44,7 +44,7 @@ test('the Firmware panel flashes the board and shows each step until the board r
   await page.locator('#flash-state', { hasText: /^writing \d+ % at 57600 baud$/ }).waitFor({ timeout: 30000 }).catch(async (error) => {
     const states = await page.evaluate(() => window.flashStates.join(' | '));
     const firmware = await api(server, 'GET', '/api/firmware');
-    throw new Error(`${error.message}\nthe page showed: ${states}\nGET /api/firmware: ${firmware.text}`);
+    throw new Error(`${error.message}\nthe page showed: ${states}\nGET /api/firmware: ${firmware.text}\narmd: ${server.output().slice(-6000)}\narmsim: ${sim.output().slice(-3000)}`);
   });
   await screenshot(page, 'firmware-flashing');
   await page.locator('#flash-state[data-state="succeeded"]').waitFor({ timeout: 60000 });

@@ -178,8 +178,9 @@ TEST(Link, UnplugDisconnectsWithinASecondAndReconnectsWithoutReplay) {
 }
 
 // True once the simulator's truth shows a client on its pty (`present`) or none, false at the
-// deadline. The next step depends on the board having seen the port come or go (DTR), and the
-// simulator sees that by polling the pty, with no event to wait for: this polls its truth.
+// deadline. The next step depends on the board having seen the port come or go (DTR), which the
+// simulator's loop learns from the pty's open and close events, with no event of its own to wait
+// for: this polls its truth.
 asio::awaitable<bool> simulator_sees_client(LinkRig& rig, bool present) {
     const auto deadline = Clock::now() + 5s;
     asio::steady_timer poll(co_await asio::this_coro::executor);

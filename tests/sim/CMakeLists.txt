@@ -3,6 +3,7 @@ add_executable(armd_sim_tests
     scenario_test.cpp
     unit_test.cpp
     line_speed_test.cpp
+    pty_port_test.cpp
     world_test.cpp
     core_board_test.cpp)
 target_link_libraries(armd_sim_tests PRIVATE armd_sim armd_device_codec GTest::gtest_main)
