@@ -36,6 +36,7 @@ set(ARMD_COMPONENTS
     server/motion
     server/store
     server/sorting
+    server/calibration
     server/routes
     server/api
     server/app

@@ -28,10 +28,14 @@ Result<AppConfig> load_app_config(const std::filesystem::path& file) {
     AppConfig config;
     auto arm = arm::load_arm_config(file);
     if (!arm) return in_file(file, arm.error());
-    config.arm = *arm;
+    config.nominal_arm = *arm;
     std::ifstream in(file);
     const json document = json::parse(in, nullptr, false);
     if (document.is_discarded()) return make_error("config_syntax", file.string() + ": not JSON");
+    auto servos = calibration::parse_servo_calibration(document, config.nominal_arm);
+    if (!servos) return in_file(file, servos.error());
+    config.servo_calibration = *servos;
+    config.arm = calibration::calibrated_arm(config.nominal_arm, config.servo_calibration);
     auto sensor = sensor::sensor_model_from_config(document);
     if (!sensor) return in_file(file, sensor.error());
     config.sensor = *sensor;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "arm/arm_config.hpp"
+#include "calibration/calibration_section.hpp"
 #include "common/result.hpp"
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
@@ -15,7 +16,9 @@
 namespace armd::app {
 
 struct AppConfig {
-    arm::ArmConfig arm;
+    arm::ArmConfig arm;  // as calibrated: the nominal one with the measured servos laid over it
+    arm::ArmConfig nominal_arm;  // the arm section as written: the simulator builds its world from it
+    calibration::ServoCalibrationSection servo_calibration;
     sensor::SensorModel sensor;
     sorting::SortingConfig sorting;
     motion::MotionModel motion;

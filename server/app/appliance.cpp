@@ -124,6 +124,10 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
         flash::LinkHooks{.release_link = [this] { return release_link("released for a firmware flash"); },
                          .restore_link = [this](const std::string& port) { attach(port); }});
     domain_.firmware = firmware_.get();
+    calibrator_ = std::make_unique<calibration::ServoCalibrator>(
+        *device_, options_.config, config_.nominal_arm, config_.servo_calibration,
+        [this](const arm::ArmConfig& arm) { return set_arm(arm); });
+    domain_.calibrator = calibrator_.get();
     domain_.board_settings = device_options(config_, options_.time_factor).settings;
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
@@ -137,7 +141,8 @@ Status Appliance::start() {
         sim::SimOptions sim_options;
         sim_options.time_factor = options_.time_factor;
         sim_options.unit = unit_;
-        sim_ = std::make_unique<sim::SimHost>(config_.arm, config_.sensor, *scenario_, sim_options);
+        // The world is the arm as built, however armd has it calibrated.
+        sim_ = std::make_unique<sim::SimHost>(config_.nominal_arm, config_.sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
         domain_.device_url = sim_->pty_path();
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
@@ -172,6 +177,19 @@ void Appliance::attach(std::string url) {
 Status Appliance::disconnect() {
     if (firmware_->busy()) return make_error("flash_running", "the board is being flashed; wait for it to finish");
     return release_link("disconnected by the operator");
+}
+
+Status Appliance::set_arm(const arm::ArmConfig& arm) {
+    if (firmware_->busy()) return make_error("flash_running", "the board is being flashed; wait for it to finish");
+    auto motion = motion::make_motion_model(arm, config_.motion.settings);
+    if (!motion) return motion.error();
+    if (auto set = sorting_->set_arm(arm); !set) return set;
+    device_->set_arm(arm);
+    config_.arm = arm;
+    config_.motion = *motion;
+    domain_.arm = arm;
+    domain_.motion = *motion;
+    return Ok{};
 }
 
 Status Appliance::release_link(const std::string& why) {

@@ -8,6 +8,7 @@
 #include "api/server.hpp"
 #include "app/app_config.hpp"
 #include "app/serve_options.hpp"
+#include "calibration/servo_calibrator.hpp"
 #include "flash/firmware_service.hpp"
 #include "routes/domain.hpp"
 #include "routes/metrics_feed.hpp"
@@ -38,6 +39,9 @@ private:
     Status disconnect();
     // Error code "job_running"; otherwise motion is cancelled and the link closed.
     Status release_link(const std::string& why);
+    // A new calibration in effect for the device, the planner and the routes. Error codes:
+    // "job_running", "motion_running", "flash_running" (409).
+    Status set_arm(const arm::ArmConfig& arm);
 
     boost::asio::io_context& io_;
     ServeOptions options_;
@@ -54,6 +58,7 @@ private:
     std::unique_ptr<device::Device> device_;
     std::unique_ptr<sorting::SortingService> sorting_;
     std::unique_ptr<flash::FirmwareService> firmware_;
+    std::unique_ptr<calibration::ServoCalibrator> calibrator_;
     routes::Domain domain_;
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;

@@ -14,6 +14,7 @@ Device::~Device() { core_->stop(); }
 void Device::start() { core_->start(); }
 void Device::stop() { core_->stop(); }
 void Device::connect(std::string url) { core_->connect(std::move(url)); }
+void Device::set_arm(arm::ArmConfig arm) { core_->set_arm(std::move(arm)); }
 const DeviceState& Device::state() const { return core_->state(); }
 std::chrono::steady_clock::time_point Device::last_line_written() const { return core_->last_line_written(); }
 Subscription Device::subscribe(StateObserver observer) { return core_->subscribe(std::move(observer)); }

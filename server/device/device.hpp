@@ -60,6 +60,8 @@ public:
     // Ends the current link, if any, and starts one to `url`: the same Device, its subscribers
     // and its counters serve every board the operator connects to.
     void connect(std::string url);
+    // A new calibration: the joint angles the state reports are read through it from now on.
+    void set_arm(arm::ArmConfig arm);
 
     const DeviceState& state() const;
     // When the latest command line was handed to the port (its write completed): for measuring

@@ -40,6 +40,7 @@ public:
     void start();
     void stop();
     void connect(std::string url);
+    void set_arm(arm::ArmConfig arm);
 
     const DeviceState& state() const { return state_; }
     Clock::time_point last_line_written() const { return last_line_written_; }

@@ -146,6 +146,12 @@ void DeviceCore::on_alarm(const AlarmLine& alarm) {
     changed(EventKind::alarm, "ALARM:" + std::to_string(alarm.code) + " " + alarm.text);
 }
 
+void DeviceCore::set_arm(arm::ArmConfig arm) {
+    arm_ = std::move(arm);
+    update_joint_angles();
+    changed(EventKind::status);
+}
+
 void DeviceCore::update_joint_angles() {
     const auto pulse = [&](int ch) { return state_.pulses_us[static_cast<std::size_t>(ch)]; };
     for (std::size_t i = 0; i < arm_.joints.size(); ++i) {

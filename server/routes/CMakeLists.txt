@@ -11,6 +11,7 @@ add_library(armd_routes STATIC
     domain_schemas.cpp
     estop_routes.cpp
     firmware_routes.cpp
+    calibration_routes.cpp
     history_query.cpp
     history_routes.cpp
     http_errors.cpp
@@ -23,9 +24,8 @@ add_library(armd_routes STATIC
     routes.cpp
     sim_routes.cpp
     status_routes.cpp
-    time_text.cpp
     topics.cpp)
 target_link_libraries(armd_routes
-    PUBLIC armd_api armd_sorting armd_flash armd_doctor armd_device armd_motion armd_store armd_sensor armd_arm
-           armd_common armd_log Boost::headers nlohmann_json::nlohmann_json)
+    PUBLIC armd_api armd_sorting armd_calibration armd_flash armd_doctor armd_device armd_motion armd_store armd_sensor armd_arm
+           armd_common armd_time_text armd_log Boost::headers nlohmann_json::nlohmann_json)
 armd_warnings(armd_routes)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "arm/arm_config.hpp"
+#include "calibration/servo_calibrator.hpp"
 #include "common/result.hpp"
 #include "device/device.hpp"
 #include "flash/firmware_service.hpp"
@@ -33,6 +34,7 @@ struct Domain {
     sorting::SortingService* sorting = nullptr;
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
     flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
+    calibration::ServoCalibrator* calibrator = nullptr;  // the servos' guided calibration
     device::BoardSettings board_settings;            // what the config says the board holds
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.

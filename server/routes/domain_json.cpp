@@ -4,7 +4,7 @@
 
 #include "arm/kinematics.hpp"
 #include "common/units.hpp"
-#include "routes/time_text.hpp"
+#include "common/time_text.hpp"
 
 namespace armd::routes {
 

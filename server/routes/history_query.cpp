@@ -1,7 +1,7 @@
 #include "routes/history_query.hpp"
 
 #include "routes/body.hpp"
-#include "routes/time_text.hpp"
+#include "common/time_text.hpp"
 
 namespace armd::routes {
 

@@ -8,7 +8,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 22> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 24> kStatuses = {{
     {"job_running", 409},
     {"flash_running", 409},
     {"port_busy", 409},
@@ -19,6 +19,8 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 22> kStatuses = {{
     {"not_found", 404},
     {"unknown_job", 404},
     {"unknown_pose", 404},
+    {"unknown_joint", 404},
+    {"unknown_reference", 404},
     {"not_simulated", 404},
     {"invalid_request", 400},
     {"invalid_parameters", 400},

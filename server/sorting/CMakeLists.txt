@@ -14,7 +14,6 @@ add_library(armd_sorting STATIC
     job.cpp
     job_recovery.cpp
     job_runner.cpp
-    json_sections.cpp
     measurement.cpp
     motion_executor.cpp
     plan_runner.cpp
@@ -26,6 +25,6 @@ add_library(armd_sorting STATIC
     sorting_service.cpp
     taught_poses.cpp)
 target_link_libraries(armd_sorting
-    PUBLIC armd_device armd_motion armd_store armd_sensor armd_arm armd_common armd_log
+    PUBLIC armd_device armd_motion armd_store armd_sensor armd_arm armd_common armd_config_file armd_log
            Boost::headers nlohmann_json::nlohmann_json)
 armd_warnings(armd_sorting)

@@ -29,6 +29,12 @@ Result<std::shared_ptr<MotionClaim>> MotionExecutor::claim(MotionClaim::Holder h
 
 Result<std::shared_ptr<MotionClaim>> MotionExecutor::claim_for_job() { return claim(MotionClaim::Holder::job); }
 
+Status MotionExecutor::set_model(motion::MotionModel model) {
+    if (auto idle = claim(MotionClaim::Holder::operator_motion); !idle) return idle.error();
+    model_ = std::move(model);
+    return Ok{};
+}
+
 Result<motion::ArmState> MotionExecutor::current() const {
     const auto& s = device_.state();
     motion::ArmState state;

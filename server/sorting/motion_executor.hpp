@@ -49,6 +49,10 @@ public:
     // "motion_running" (an operator's move or jog runs: 409).
     Result<std::shared_ptr<MotionClaim>> claim_for_job();
 
+    // A new calibration, for every move planned from now on. Error codes: "job_running",
+    // "motion_running" (409): a move planned through the old one is still running.
+    Status set_model(motion::MotionModel model);
+
     // Where the arm is; error "position_unknown" while a servo is limp.
     Result<motion::ArmState> current() const;
     // Where the arm is, with what is not known (a limp servo) taken from `fallback`.

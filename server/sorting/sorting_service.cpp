@@ -44,6 +44,15 @@ SortingService::~SortingService() {
 
 bool SortingService::busy() const { return job_ != nullptr || calibrating_; }
 
+Status SortingService::set_arm(const arm::ArmConfig& arm) {
+    if (busy()) return make_error("job_running", "a job or the baseline calibration is running; stop it first");
+    auto model = motion::make_motion_model(arm, model_.settings);
+    if (!model) return model.error();
+    if (auto set = motion_.set_model(*model); !set) return set;
+    model_ = std::move(model).value();
+    return Ok{};
+}
+
 std::optional<JobSnapshot> SortingService::current_job() const {
     if (job_) return job_->snapshot();
     return last_;

@@ -69,6 +69,11 @@ public:
     // Measures the empty area from the measure pose and saves it as the baseline (metres).
     boost::asio::awaitable<Result<double>> calibrate_baseline();
 
+    // A new calibration of the arm, in effect for every later move, pose and measurement, as it
+    // would be after a restart. Error codes: "job_running", "motion_running" (409),
+    // "invalid_settings" (the motion model refuses it).
+    Status set_arm(const arm::ArmConfig& arm);
+
     const SortingConfig& config() const { return config_; }
     MotionExecutor& motion() { return motion_; }
     // For GET /api/poses: every pose in joints (deg) and its grip point (mm), the slot grids,

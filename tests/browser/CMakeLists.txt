@@ -27,6 +27,16 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         TIMEOUT 480
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
 
+    # Calibrating a servo from the page, on a seeded simulated unit.
+    add_test(NAME browser.calibration
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/calibration.test.mjs)
+    set_tests_properties(browser.calibration PROPERTIES
+        LABELS browser
+        RUN_SERIAL TRUE
+        FIXTURES_REQUIRED armd_web
+        TIMEOUT 240
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+
     # Flashing from the page: armsim runs the Arduino bootloader in simavr beside `armd serve
     # --device`, which flashes the shipped image with avrdude (tests/flash's requirements).
     if(TARGET armsim AND DEFINED ARMFW_ELF)

@@ -114,8 +114,8 @@ export const stopArmsim = stopProgram;
 
 // `tls`: { cert, key } serves HTTPS only; Node then trusts the certificate through
 // NODE_EXTRA_CA_CERTS, which ctest sets (it is read once, when Node starts). `device`: a port to
-// drive instead of armd's own simulator.
-export async function startArmd({ tls, device } = {}) {
+// drive instead of armd's own simulator. `args`: more of `armd serve`'s flags (e.g. a unit).
+export async function startArmd({ tls, device, args: more = [] } = {}) {
   const dir = await mkdtemp(join(tmpdir(), 'armd-browser-'));
   const port = await freePort();
   const db = join(dir, 'armd.db');
@@ -127,6 +127,7 @@ export async function startArmd({ tls, device } = {}) {
   const args = ['serve', ...board, '--listen', `127.0.0.1:${port}`, '--db', db, '--config', armConfig,
     '--web-root', config.webRoot()];
   if (tls) args.push('--tls-cert', tls.cert, '--tls-key', tls.key);
+  args.push(...more);
   const server = { ...startProgram(config.armd(), args, dir), db, port, url: `${tls ? 'https' : 'http'}://127.0.0.1:${port}`, token: null };
   const { child } = server;
   await until('armd to answer /api/openapi.json', async () => {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "arm/config_loader.hpp"
-#include "sorting/json_sections.hpp"
+#include "common/config_file.hpp"
 #include "sorting/sorting_config.hpp"
 
 namespace armd::sorting {

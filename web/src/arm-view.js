@@ -17,7 +17,7 @@ import { showError } from './notices.js';
 
 const DEG = Math.PI / 180;
 const LINK_RADIUS_MM = 9;
-const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040 };
+const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020 };
 
 let renderer; let scene; let camera; let controls;
 let armRoot = null;
@@ -26,6 +26,7 @@ let chain = null;
 let fingers = [];
 let tableGroup = null;
 let targetMarker = null;
+let ghost = null;  // the reference pose's arm, drawn see-through
 let renderQueued = false;
 
 function requestRender() {
@@ -47,52 +48,82 @@ function segment(from, to, radius, material) {
   return mesh;
 }
 
-function buildArm() {
-  if (armRoot) scene.remove(armRoot);
-  armRoot = new Group();
-  const linkMaterial = new MeshStandardMaterial({ color: COLOURS.link, metalness: 0.2, roughness: 0.6 });
-  const jointMaterial = new MeshStandardMaterial({ color: COLOURS.joint, roughness: 0.5 });
-  armRoot.add(segment(new Vector3(0, 0, 0), new Vector3(0, 0, 8), 45, new MeshStandardMaterial({ color: 0x444c56 })));
-  jointFrames = [];
-  let parent = armRoot;
+// The chain's links and joints in `materials`: the live arm, or the ghost of a reference pose.
+function armFigure(materials) {
+  const root = new Group();
+  const frames = [];
+  let parent = root;
   for (const row of chain.rows) {
     const jointFrame = new Object3D();
-    jointFrame.add(new Mesh(new SphereGeometry(LINK_RADIUS_MM * 1.5, 16, 12), jointMaterial));
+    jointFrame.add(new Mesh(new SphereGeometry(LINK_RADIUS_MM * 1.5, 16, 12), materials.joint));
     const corner = new Vector3(0, 0, row.d_mm);
     const end = new Vector3(row.a_mm, 0, row.d_mm);
-    if (row.d_mm) jointFrame.add(segment(new Vector3(), corner, LINK_RADIUS_MM, linkMaterial));
-    if (row.a_mm) jointFrame.add(segment(corner, end, LINK_RADIUS_MM, linkMaterial));
+    if (row.d_mm) jointFrame.add(segment(new Vector3(), corner, LINK_RADIUS_MM, materials.link));
+    if (row.a_mm) jointFrame.add(segment(corner, end, LINK_RADIUS_MM, materials.link));
     const next = new Object3D();
     next.position.copy(end);
     next.rotation.x = row.alpha_deg * DEG;
     jointFrame.add(next);
     parent.add(jointFrame);
-    jointFrames.push({ frame: jointFrame, offset: row.theta_offset_deg * DEG });
+    frames.push({ frame: jointFrame, offset: row.theta_offset_deg * DEG });
     parent = next;
   }
-  parent.add(buildGripper(linkMaterial));
-  scene.add(armRoot);
+  const gripper = buildGripper(materials);
+  parent.add(gripper.group);
+  return { root, frames, fingers: gripper.fingers };
 }
 
-function buildGripper(material) {
-  const gripper = new Group();
-  if (chain.tool_mm) gripper.add(segment(new Vector3(), new Vector3(0, 0, chain.tool_mm), LINK_RADIUS_MM * 0.8, material));
-  const fingerMaterial = new MeshStandardMaterial({ color: 0xd0d0d0 });
-  fingers = [-1, 1].map((side) => {
-    const finger = new Mesh(new BoxGeometry(4, 14, 30), fingerMaterial);
+function buildArm() {
+  if (armRoot) scene.remove(armRoot);
+  if (ghost) scene.remove(ghost.root);
+  const figure = armFigure({
+    link: new MeshStandardMaterial({ color: COLOURS.link, metalness: 0.2, roughness: 0.6 }),
+    joint: new MeshStandardMaterial({ color: COLOURS.joint, roughness: 0.5 }),
+    finger: new MeshStandardMaterial({ color: 0xd0d0d0 }),
+  });
+  armRoot = figure.root;
+  armRoot.add(segment(new Vector3(0, 0, 0), new Vector3(0, 0, 8), 45, new MeshStandardMaterial({ color: 0x444c56 })));
+  jointFrames = figure.frames;
+  fingers = figure.fingers;
+  scene.add(armRoot);
+  const see = (color) => new MeshBasicMaterial({ color, transparent: true, opacity: 0.35, depthWrite: false });
+  ghost = armFigure({ link: see(COLOURS.reference), joint: see(COLOURS.reference), finger: see(COLOURS.reference) });
+  scene.add(ghost.root);
+  showReference();
+}
+
+function buildGripper(materials) {
+  const group = new Group();
+  if (chain.tool_mm) group.add(segment(new Vector3(), new Vector3(0, 0, chain.tool_mm), LINK_RADIUS_MM * 0.8, materials.link));
+  const pair = [-1, 1].map((side) => {
+    const finger = new Mesh(new BoxGeometry(4, 14, 30), materials.finger);
     finger.userData.side = side;
     finger.position.set(side * 15, 0, chain.tool_mm - 15);
-    gripper.add(finger);
+    group.add(finger);
     return finger;
   });
-  return gripper;
+  return { group, fingers: pair };
+}
+
+function setAngles(frames, anglesDeg) {
+  frames.forEach(({ frame, offset }, i) => {
+    frame.rotation.z = offset + (anglesDeg[i] ?? 0) * DEG;
+  });
+}
+
+// The reference pose the servo calibration asks the operator to match, or none.
+function showReference() {
+  const angles = store.get('referencePose');
+  if (!ghost) return;
+  ghost.root.visible = Array.isArray(angles);
+  if (ghost.root.visible) setAngles(ghost.frames, angles);
+  $('#arm-reference').textContent = ghost.root.visible ? 'amber: the reference pose to match' : '';
+  requestRender();
 }
 
 function showJoints() {
   const byName = new Map((store.get('joints') ?? []).map((joint) => [joint.name, joint.angle_deg]));
-  jointFrames.forEach(({ frame, offset }, i) => {
-    frame.rotation.z = offset + (byName.get(JOINTS[i]) ?? 0) * DEG;
-  });
+  setAngles(jointFrames, JOINTS.slice(0, jointFrames.length).map((name) => byName.get(name) ?? 0));
   const opening = store.get('gripper')?.opening_mm;
   if (opening !== null && opening !== undefined) {
     for (const finger of fingers) finger.position.x = finger.userData.side * (opening / 2 + 2);
@@ -220,4 +251,5 @@ export function mountArmView() {
   store.on('model', applyModel);
   for (const key of ['joints', 'gripper', 'pose']) store.on(key, showJoints);
   store.on('target', showTarget);
+  store.on('referencePose', showReference);
 }

@@ -105,6 +105,11 @@ const SHAPES = {
   boardFirmware: { version: 'string' },
   doctor: { ok: 'boolean', checks: 'array' },
   check: { name: 'string', ok: 'boolean', found: 'string', fix: 'string|null' },
+  servoCalibration: { version: 'integer', joints: 'array', history: 'array' },
+  calibratedJoint: { name: 'string', channel: 'integer', references: 'array', calibration: 'object', measured: 'boolean', reach_deg: 'array' },
+  reference: { angle_deg: 'number', looks_like: 'string', pose_deg: 'array', recorded_us: 'number|null' },
+  servoMapping: { neutral_us: 'number', neutral_deg: 'number', us_per_deg: 'number', direction: 'integer', min_us: 'number', max_us: 'number' },
+  calibrationRecord: { version: 'integer', at: 'string', joint: 'string', references: 'array', before: 'object', after: 'object' },
   flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
 };
 
@@ -293,6 +298,36 @@ export function readFirmware(raw, where = 'GET /api/firmware') {
 export function readDoctor(raw, where = 'GET /api/doctor') {
   const doctor = read(raw, where, SHAPES.doctor);
   return { ok: doctor.ok === true, checks: (doctor.checks ?? []).map((check, i) => read(check, `${where}.checks[${i}]`, SHAPES.check)) };
+}
+
+// One joint of the servos' calibration: its two reference poses (what the arm looks like in each,
+// the pose to draw, the pulse recorded there), the calibration in effect, and how far it reaches.
+export function readCalibratedJoint(raw, where = 'joint') {
+  const joint = read(raw, where, SHAPES.calibratedJoint);
+  return {
+    ...joint,
+    references: list(joint.references ?? [], `${where}.references`).map((ref, i) => read(ref, `${where}.references[${i}]`, SHAPES.reference)),
+    calibration: joint.calibration && read(joint.calibration, `${where}.calibration`, SHAPES.servoMapping),
+  };
+}
+
+// GET /api/calibration/servos: every joint, the version in effect, and the history, newest last.
+export function readServoCalibration(raw, where = 'GET /api/calibration/servos') {
+  const all = read(raw, where, SHAPES.servoCalibration);
+  return {
+    version: all.version,
+    joints: list(all.joints ?? [], `${where}.joints`).map((joint, i) => readCalibratedJoint(joint, `${where}.joints[${i}]`)),
+    history: list(all.history ?? [], `${where}.history`).map((record, i) => read(record, `${where}.history[${i}]`, SHAPES.calibrationRecord)),
+  };
+}
+
+// POST /api/calibration/servos/{joint}: the record saved and the joint as it is now.
+export function readCalibrationSaved(raw, where = 'POST /api/calibration/servos/{joint}') {
+  const saved = read(raw, where, { record: 'object', joint: 'object' });
+  return {
+    record: saved.record && read(saved.record, `${where}.record`, SHAPES.calibrationRecord),
+    joint: saved.joint && readCalibratedJoint(saved.joint, `${where}.joint`),
+  };
 }
 
 // Every error answer: {"error": {code, message, field?}}, field naming the member at fault.

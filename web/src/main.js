@@ -19,6 +19,7 @@ import { mountHistoryTable, loadHistory } from './history-table.js';
 import { mountStatsPanel } from './stats-panel.js';
 import { mountTeachPanel, loadPoses } from './teach-panel.js';
 import { mountFirmwarePanel, loadFirmware } from './firmware-panel.js';
+import { mountCalibrationPanel, loadCalibration } from './calibration-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
@@ -26,6 +27,7 @@ function loadReferenceData() {
   loadPoses();
   loadHistory();
   loadFirmware();
+  loadCalibration();
 }
 
 // When the server comes back (or the token is corrected) the model, poses and history may have
@@ -58,6 +60,7 @@ function start() {
   mountEventLog();
   mountStatsPanel();
   mountTeachPanel();
+  mountCalibrationPanel();
   mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
@@ -69,6 +72,7 @@ function start() {
   loadModes();
   loadPoses();
   loadFirmware();
+  loadCalibration();
   reloadWhenBack();
 }
 

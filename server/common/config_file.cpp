@@ -1,8 +1,16 @@
-#include "sorting/json_sections.hpp"
+#include "common/config_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <optional>
+#include <sstream>
 
-namespace armd::sorting {
+namespace armd {
 namespace {
 
 struct Span {
@@ -72,6 +80,10 @@ std::string layout(const nlohmann::ordered_json& value) {
     return out + "\n  }";
 }
 
+Status unwritable(const std::string& what, const std::filesystem::path& file) {
+    return make_error("config_unwritable", what + " " + file.string() + ": " + std::strerror(errno));
+}
+
 }  // namespace
 
 Result<std::string> replace_section(std::string_view document, std::string_view key,
@@ -100,4 +112,44 @@ Result<std::string> replace_section(std::string_view document, std::string_view 
     return out.insert(last_value_end, (empty ? "\n  " : ",\n  ") + member + (empty ? "\n" : ""));
 }
 
-}  // namespace armd::sorting
+Result<std::string> read_text(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return make_error("config_unreadable", "cannot read " + file.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// The old file's mode and owner, so that saving as root does not hand an operator's 0600 config
+// to root, nor make it readable by others.
+Status write_atomically(const std::filesystem::path& file, const std::string& text) {
+    struct stat old {};
+    const bool existed = ::stat(file.c_str(), &old) == 0;
+    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(::getpid());
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    if (fd < 0) return unwritable("cannot create", temp);
+    auto fail = [&](const std::string& what) {
+        const Status error = unwritable(what, temp);
+        ::close(fd);
+        ::unlink(temp.c_str());
+        return error;
+    };
+    if (existed && ::fchown(fd, old.st_uid, old.st_gid) != 0) return fail("cannot keep the owner of");
+    if (::fchmod(fd, existed ? old.st_mode & 07777 : 0644) != 0) return fail("cannot keep the mode of");
+    for (std::size_t done = 0; done < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return fail("cannot write");
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0) return fail("cannot flush");
+    ::close(fd);
+    if (::rename(temp.c_str(), file.c_str()) != 0) {
+        const Status error = unwritable("cannot replace", file);
+        ::unlink(temp.c_str());
+        return error;
+    }
+    return Ok{};
+}
+
+}  // namespace armd

@@ -1,13 +1,13 @@
-#include "routes/time_text.hpp"
+#include "common/time_text.hpp"
 
 #include <cstdio>
 #include <ctime>
 
-namespace armd::routes {
+namespace armd {
 
 using namespace std::chrono;
 
-std::string iso_text(store::Timestamp t) {
+std::string iso_text(UtcTime t) {
     const auto seconds = floor<std::chrono::seconds>(t);
     const auto millis = duration_cast<milliseconds>(t - seconds).count();
     const std::time_t tt = seconds.time_since_epoch().count();
@@ -19,7 +19,7 @@ std::string iso_text(store::Timestamp t) {
     return buffer;
 }
 
-std::optional<store::Timestamp> parse_iso(std::string_view text) {
+std::optional<UtcTime> parse_iso(std::string_view text) {
     const std::string s(text);
     std::tm tm{};
     double second = 0;
@@ -35,8 +35,8 @@ std::optional<store::Timestamp> parse_iso(std::string_view text) {
     tm.tm_sec = 0;
     const std::time_t base = timegm(&tm);
     if (base == -1) return std::nullopt;
-    return store::Timestamp(microseconds(static_cast<long long>(base) * 1'000'000 +
+    return UtcTime(microseconds(static_cast<long long>(base) * 1'000'000 +
                                          static_cast<long long>(second * 1e6 + 0.5)));
 }
 
-}  // namespace armd::routes
+}  // namespace armd
