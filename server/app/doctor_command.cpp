@@ -20,7 +20,8 @@ namespace asio = boost::asio;
 const char* const kUsage =
     "usage: armd doctor [--device PORT] [--config FILE]\n"
     "  checks the board armd would drive: the port, the firmware and its version, the reset\n"
-    "  cause, the settings in EEPROM, the servos and the IR sensor. Nothing moves.\n"
+    "  cause, the settings in EEPROM, the servos, the IR sensor and the servos' calibration in the\n"
+    "  config. Nothing moves.\n"
     "  --device  the board's serial port (or pty, tcp://host:port); default: the one USB serial port\n"
     "  --config  the arm config the settings are compared with (default: the shipped al5d.json)\n"
     "  Exits 0 when every check passes, 1 otherwise. With armd serve running, GET /api/doctor.\n";
@@ -47,8 +48,9 @@ asio::awaitable<int> run_checks(std::string port, AppConfig config) {
     options.settings = expected.settings;
     device::Device device(co_await asio::this_coro::executor, options, config.arm, config.sensor);
     device.start();
-    const auto checks = co_await doctor::check_board(device, expected);
+    auto checks = co_await doctor::check_board(device, expected);
     device.stop();
+    checks.push_back(doctor::check_calibration(doctor::calibration_state(config.servo_calibration)));
     for (const auto& check : checks) print(check);
     co_return std::ranges::all_of(checks, &doctor::Check::ok) ? 0 : 1;
 }

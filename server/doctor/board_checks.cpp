@@ -94,6 +94,27 @@ asio::awaitable<Check> sensor_check(device::Device& device) {
 
 }  // namespace
 
+CalibrationState calibration_state(const calibration::ServoCalibrationSection& section) {
+    CalibrationState state;
+    state.version = section.latest_version();
+    if (!section.history.empty()) state.saved_at = iso_text(section.history.back().at);
+    for (const auto name : arm::kJointNames) {
+        if (!section.servos.contains(std::string(name))) state.unmeasured.emplace_back(name);
+    }
+    return state;
+}
+
+Check check_calibration(const CalibrationState& state) {
+    if (state.unmeasured.empty()) {
+        return pass("calibration", "every servo measured on this arm (version " + std::to_string(state.version) + ", " +
+                                       state.saved_at + ")");
+    }
+    std::string names;
+    for (const auto& joint : state.unmeasured) names += (names.empty() ? "" : ", ") + joint;
+    return fail("calibration", names + " still on the config's nominal figures",
+                "calibrate them: the page's Calibrate the servos panel (docs/commissioning.md)");
+}
+
 Check check_port(const std::string& port) {
     const auto access = flash::check_port_access(port, ::getpid());
     if (!access) return fail("port", access.error().message, "see docs/commissioning.md, Troubleshooting");

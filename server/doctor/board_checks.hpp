@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "calibration/calibration_section.hpp"
 #include "device/board_settings.hpp"
 #include "device/device.hpp"
 
 namespace armd::doctor {
 
 struct Check {
-    std::string name;   // port, board, firmware, reset_cause, settings, servos, sensor
+    std::string name;   // port, board, firmware, reset_cause, settings, servos, sensor, calibration
     bool ok = false;
     std::string found;  // what the check saw
     std::string fix;    // what to do, when not ok
@@ -23,6 +24,17 @@ struct Expectations {
     std::optional<std::string> firmware_version;  // the image this armd ships
     device::BoardSettings settings;               // what the config says the board should hold
 };
+
+// The servos' calibration, the config's servo_calibration section. It lives in the config, not
+// on the board, and the limits armd writes into EEPROM follow the config at every connect: a
+// flash cannot make it stale. What is checked is that every joint was measured on this arm.
+struct CalibrationState {
+    std::vector<std::string> unmeasured;  // joints still on the config's nominal figures
+    int version = 0;                      // of the latest calibration saved, 0 for none
+    std::string saved_at;                 // when, ISO 8601
+};
+CalibrationState calibration_state(const calibration::ServoCalibrationSection& section);
+Check check_calibration(const CalibrationState& state);
 
 // The port, before anything opens it (an open resets the board): there, accessible, free.
 Check check_port(const std::string& port);

@@ -46,7 +46,9 @@ boost::asio::awaitable<api::Response> doctor(Domain& d) {
     if (const auto& shipped = d.firmware->shipped(); shipped) expected.firmware_version = shipped->version;
     json checks = json::array();
     bool all_ok = true;
-    for (const auto& check : co_await doctor::check_board(*d.device, expected)) {
+    auto found = co_await doctor::check_board(*d.device, expected);
+    found.push_back(doctor::check_calibration(doctor::calibration_state(d.calibrator->section())));
+    for (const auto& check : found) {
         checks.push_back({{"name", check.name}, {"ok", check.ok}, {"found", check.found},
                           {"fix", check.ok ? json(nullptr) : json(check.fix)}});
         all_ok = all_ok && check.ok;
@@ -69,13 +71,13 @@ void add_firmware_routes(api::Server& server, Domain& d) {
                          .errors = {{409, {"job_running", "flash_running", "port_busy"}},
                                     {422, {"no_such_port", "permission_denied", "no_image", "bad_hex", "too_large", "wrong_mcu"}}}},
                         api::SyncHandler([&d](api::RequestContext& ctx) { return flash(d, ctx); }));
-    const json check = object({{"name", text({"board", "firmware", "reset_cause", "settings", "servos", "sensor"})},
+    const json check = object({{"name", text({"board", "firmware", "reset_cause", "settings", "servos", "sensor", "calibration"})},
                                {"ok", boolean()},
                                {"found", string()},
                                {"fix", with_description(nullable(string()), "what to do, when not ok")}});
     server.router().add("GET", "/api/doctor",
                         {.summary = "The board's checks before a sort: firmware, reset cause, EEPROM settings, servos, "
-                                    "sensor; nothing moves",
+                                    "sensor, the servos' calibration; nothing moves",
                          .access = api::Access::public_read,
                          .response_schema = object({{"ok", boolean()}, {"checks", array(check)}}),
                          .errors = {{409, {"flash_running"}}}},

@@ -25,14 +25,23 @@ TEST_F(Firmware, TheShippedImageAndTheBoardsVersionAreShown) {
     EXPECT_EQ(body["flash"]["state"], "idle");
 }
 
-TEST_F(Firmware, TheBoardsChecksPassOnTheSimulatedArm) {
+// The board passes; the servos were never calibrated on this arm, which the last check says.
+TEST_F(Firmware, TheBoardsChecksPassOnTheSimulatedArmAndTheMissingCalibrationIsNamed) {
     const auto reply = server().get("/api/doctor");
     ASSERT_EQ(reply.status, 200) << reply.body;
     const auto body = json::parse(reply.body);
-    EXPECT_TRUE(body["ok"].get<bool>()) << body.dump(2);
+    EXPECT_FALSE(body["ok"].get<bool>()) << body.dump(2);
+    std::vector<std::string> failed;
     std::vector<std::string> names;
-    for (const auto& check : body["checks"]) names.push_back(check["name"]);
-    EXPECT_EQ(names, (std::vector<std::string>{"board", "firmware", "reset_cause", "settings", "servos", "sensor"}));
+    for (const auto& check : body["checks"]) {
+        names.push_back(check["name"]);
+        if (!check["ok"].get<bool>()) failed.push_back(check["name"]);
+    }
+    EXPECT_EQ(names, (std::vector<std::string>{"board", "firmware", "reset_cause", "settings", "servos", "sensor", "calibration"}));
+    EXPECT_EQ(failed, std::vector<std::string>{"calibration"}) << body.dump(2);
+    const auto& calibration = body["checks"][6];
+    EXPECT_EQ(calibration["found"], "base, shoulder, elbow, wrist, wrist_rotate still on the config's nominal figures");
+    EXPECT_NE(calibration["fix"].get<std::string>().find("Calibrate the servos"), std::string::npos);
 }
 
 TEST_F(Firmware, APortThatIsNotThereIsRefusedAtOnce) {

@@ -115,6 +115,9 @@ void calibrate_every_joint(ServeProcess& server, const std::string& label) {
     EXPECT_EQ(state["version"], 5);
     ASSERT_EQ(state["history"].size(), 5u);
     EXPECT_EQ(state["history"][4]["joint"], "wrist_rotate");
+    const auto doctor = server.get("/api/doctor").json();
+    ASSERT_EQ(doctor["checks"].back()["name"], "calibration");
+    EXPECT_TRUE(doctor["checks"].back()["ok"].get<bool>()) << doctor.dump(2);
 }
 
 class UnitCalibration : public ::testing::TestWithParam<unsigned> {};

@@ -55,11 +55,12 @@ test('the Firmware panel flashes the board and shows each step until the board r
   await until('the link up again', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok', 30000);
   await screenshot(page, 'firmware-flashed');
 
-  // The board's checks, after the flash: every one passes, and the page lists them.
+  // The board's checks, after the flash: every board check passes, and the page lists them; the
+  // servos were never calibrated on this arm, which the last one says.
   await page.locator('#doctor-run').click();
-  await page.locator('#doctor-summary', { hasText: 'every check passed' }).waitFor({ timeout: 30000 });
+  await page.locator('#doctor-summary', { hasText: '1 of 7 checks failed' }).waitFor({ timeout: 30000 });
   const marks = await page.locator('#doctor-checks li').evaluateAll((items) => items.map((li) => `${li.dataset.name}:${li.dataset.ok}`));
-  assert.deepEqual(marks, ['board', 'firmware', 'reset_cause', 'settings', 'servos', 'sensor'].map((name) => `${name}:true`));
+  assert.deepEqual(marks, [...['board', 'firmware', 'reset_cause', 'settings', 'servos', 'sensor'].map((name) => `${name}:true`), 'calibration:false']);
   await screenshot(page, 'firmware-checks');
 
   const firmware = await api(server, 'GET', '/api/firmware');

@@ -100,5 +100,22 @@ TEST(BoardChecks, AMissingPortIsNamedBeforeAnythingOpensIt) {
     EXPECT_NE(check.found.find("no such port"), std::string::npos) << check.found;
 }
 
+// Kept in the config, not on the board: what is checked is that every joint was measured.
+TEST(CalibrationCheck, EveryJointMeasuredPassesAndTheOthersAreNamed) {
+    calibration::ServoCalibrationSection section;
+    for (const auto name : {"base", "shoulder"}) section.servos[name] = {1500, 573, 1};
+    const auto partial = check_calibration(calibration_state(section));
+    EXPECT_FALSE(partial.ok);
+    EXPECT_EQ(partial.found, "elbow, wrist, wrist_rotate still on the config's nominal figures");
+    for (const auto name : {"elbow", "wrist", "wrist_rotate"}) section.servos[name] = {1500, 573, 1};
+    calibration::CalibrationRecord latest;
+    latest.version = 7;
+    latest.at = parse_iso("2026-12-17T19:02:11Z").value();
+    section.history.push_back(latest);
+    const auto full = check_calibration(calibration_state(section));
+    EXPECT_TRUE(full.ok) << full.found;
+    EXPECT_EQ(full.found, "every servo measured on this arm (version 7, 2026-12-17T19:02:11.000Z)");
+}
+
 }  // namespace
 }  // namespace armd::doctor
