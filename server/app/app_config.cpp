@@ -38,7 +38,13 @@ Result<AppConfig> load_app_config(const std::filesystem::path& file) {
     config.arm = calibration::calibrated_arm(config.nominal_arm, config.servo_calibration);
     auto sensor = sensor::sensor_model_from_config(document);
     if (!sensor) return in_file(file, sensor.error());
-    config.sensor = *sensor;
+    config.nominal_sensor = *sensor;
+    auto swept = calibration::parse_sensor_calibration(document);
+    if (!swept) return in_file(file, swept.error());
+    config.sensor_calibration = *swept;
+    auto calibrated = calibration::calibrated_sensor(config.nominal_sensor, config.sensor_calibration);
+    if (!calibrated) return in_file(file, calibrated.error());
+    config.sensor = *calibrated;
     auto sorting = sorting::parse_sorting_config(document, config.arm);
     if (!sorting) return in_file(file, sorting.error());
     config.sorting = *sorting;

@@ -7,6 +7,7 @@
 
 #include "arm/arm_config.hpp"
 #include "calibration/calibration_section.hpp"
+#include "calibration/sensor_calibration_section.hpp"
 #include "common/result.hpp"
 #include "motion/motion_model.hpp"
 #include "sensor/sensor_config.hpp"
@@ -19,7 +20,9 @@ struct AppConfig {
     arm::ArmConfig arm;  // as calibrated: the nominal one with the measured servos laid over it
     arm::ArmConfig nominal_arm;  // the arm section as written: the simulator builds its world from it
     calibration::ServoCalibrationSection servo_calibration;
-    sensor::SensorModel sensor;
+    sensor::SensorModel sensor;          // as calibrated: the sensor section's curve as this unit's sweep fitted it
+    sensor::SensorModel nominal_sensor;  // the sensor section as written: the simulator's world and the fit start from it
+    calibration::SensorCalibrationSection sensor_calibration;
     sorting::SortingConfig sorting;
     motion::MotionModel motion;
 };

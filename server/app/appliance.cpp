@@ -92,7 +92,7 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
         if (!scenario) return scenario.error();
         app->scenario_ = *scenario;
         app->domain_.layout = layout_from_scenario(*scenario);
-        auto unit = sim::choose_unit(options.unit_file, options.unit_seed, app->config_.sensor);
+        auto unit = sim::choose_unit(options.unit_file, options.unit_seed, app->config_.nominal_sensor);
         if (!unit) return unit.error();
         app->unit_ = *unit;
     }
@@ -128,6 +128,10 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
         *device_, options_.config, config_.nominal_arm, config_.servo_calibration,
         [this](const arm::ArmConfig& arm) { return set_arm(arm); });
     domain_.calibrator = calibrator_.get();
+    sensor_calibrator_ = std::make_unique<calibration::SensorCalibrator>(
+        io_.get_executor(), *sorting_, options_.config, config_.nominal_sensor, config_.sensor_calibration,
+        [this](const sensor::SensorModel& sensor) { return set_sensor(sensor); });
+    domain_.sensor_calibrator = sensor_calibrator_.get();
     domain_.board_settings = device_options(config_, options_.time_factor).settings;
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
@@ -142,7 +146,7 @@ Status Appliance::start() {
         sim_options.time_factor = options_.time_factor;
         sim_options.unit = unit_;
         // The world is the arm as built, however armd has it calibrated.
-        sim_ = std::make_unique<sim::SimHost>(config_.nominal_arm, config_.sensor, *scenario_, sim_options);
+        sim_ = std::make_unique<sim::SimHost>(config_.nominal_arm, config_.nominal_sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
         domain_.device_url = sim_->pty_path();
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
@@ -189,6 +193,14 @@ Status Appliance::set_arm(const arm::ArmConfig& arm) {
     config_.motion = *motion;
     domain_.arm = arm;
     domain_.motion = *motion;
+    return Ok{};
+}
+
+Status Appliance::set_sensor(const sensor::SensorModel& sensor) {
+    if (auto set = sorting_->set_sensor(sensor); !set) return set;
+    device_->set_sensor(sensor);
+    config_.sensor = sensor;
+    domain_.sensor = sensor;
     return Ok{};
 }
 

@@ -42,6 +42,7 @@ private:
     // A new calibration in effect for the device, the planner and the routes. Error codes:
     // "job_running", "motion_running", "flash_running" (409).
     Status set_arm(const arm::ArmConfig& arm);
+    Status set_sensor(const sensor::SensorModel& sensor);
 
     boost::asio::io_context& io_;
     ServeOptions options_;
@@ -59,6 +60,7 @@ private:
     std::unique_ptr<sorting::SortingService> sorting_;
     std::unique_ptr<flash::FirmwareService> firmware_;
     std::unique_ptr<calibration::ServoCalibrator> calibrator_;
+    std::unique_ptr<calibration::SensorCalibrator> sensor_calibrator_;
     routes::Domain domain_;
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;

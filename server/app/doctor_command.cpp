@@ -50,7 +50,7 @@ asio::awaitable<int> run_checks(std::string port, AppConfig config) {
     device.start();
     auto checks = co_await doctor::check_board(device, expected);
     device.stop();
-    checks.push_back(doctor::check_calibration(doctor::calibration_state(config.servo_calibration)));
+    checks.push_back(doctor::check_calibration(doctor::calibration_state(config.servo_calibration, config.sensor_calibration)));
     for (const auto& check : checks) print(check);
     co_return std::ranges::all_of(checks, &doctor::Check::ok) ? 0 : 1;
 }

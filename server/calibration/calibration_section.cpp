@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "arm/joint.hpp"
+#include "calibration/section_fields.hpp"
 #include "common/config_file.hpp"
 #include "common/units.hpp"
 
@@ -14,9 +15,7 @@ using nlohmann::ordered_json;
 
 constexpr const char* kSection = "servo_calibration";
 
-Error invalid(const std::string& path, const std::string& why) {
-    return make_error("invalid_config", std::string(kSection) + "." + path + ": " + why);
-}
+Error invalid(const std::string& path, const std::string& why) { return invalid_field(kSection, path, why); }
 
 int joint_index(const std::string& name) {
     const auto it = std::find(arm::kJointNames.begin(), arm::kJointNames.end(), name);
@@ -24,9 +23,7 @@ int joint_index(const std::string& name) {
 }
 
 Result<double> number(const json& object, const char* key, const std::string& path) {
-    if (!object.is_object() || !object.contains(key) || !object.at(key).is_number())
-        return invalid(path + "." + key, "must be a number");
-    return object.at(key).get<double>();
+    return number_field(object, key, kSection, path);
 }
 
 Result<ServoMapping> parse_mapping(const json& j, const arm::ServoCalibration& nominal, const std::string& path) {
@@ -50,13 +47,15 @@ Result<ReferencePoint> parse_reference(const json& j, const std::string& path) {
     return ReferencePoint{*angle * kDeg, *pulse};
 }
 
-Result<CalibrationRecord> parse_record(const json& j, const arm::ArmConfig& nominal, const std::string& path) {
+Result<CalibrationRecord> parse_record(const json& j, const arm::ArmConfig& nominal, int previous,
+                                       const std::string& path) {
     if (!j.is_object()) return invalid(path, "must be an object");
     CalibrationRecord r;
-    if (!j.contains("version") || !j.at("version").is_number_integer()) return invalid(path + ".version", "must be an integer");
-    r.version = j.at("version").get<int>();
-    const auto at = j.contains("at") && j.at("at").is_string() ? parse_iso(j.at("at").get<std::string>()) : std::nullopt;
-    if (!at) return invalid(path + ".at", "must be an ISO 8601 UTC time");
+    auto version = version_field(j, previous, kSection, path);
+    if (!version) return version.error();
+    r.version = *version;
+    auto at = time_field(j, kSection, path);
+    if (!at) return at.error();
     r.at = *at;
     r.joint = j.contains("joint") && j.at("joint").is_string() ? j.at("joint").get<std::string>() : "";
     const int joint = joint_index(r.joint);
@@ -105,10 +104,8 @@ Result<ServoCalibrationSection> parse_servo_calibration(const json& document, co
     const json history = s.value("history", json::array());
     if (!history.is_array()) return invalid("history", "must be an array");
     for (std::size_t i = 0; i < history.size(); ++i) {
-        auto record = parse_record(history[i], nominal, "history[" + std::to_string(i) + "]");
+        auto record = parse_record(history[i], nominal, section.latest_version(), "history[" + std::to_string(i) + "]");
         if (!record) return record.error();
-        if (record->version <= section.latest_version())
-            return invalid("history[" + std::to_string(i) + "].version", "must be above the one before it");
         section.history.push_back(*record);
     }
     return section;
@@ -145,11 +142,7 @@ ordered_json servo_calibration_json(const ServoCalibrationSection& section) {
 }
 
 Status save_servo_calibration(const std::filesystem::path& file, const ServoCalibrationSection& section) {
-    auto text = read_text(file);
-    if (!text) return text.error();
-    auto replaced = replace_section(*text, kSection, servo_calibration_json(section));
-    if (!replaced) return replaced.error();
-    return write_atomically(file, *replaced);
+    return save_section(file, kSection, servo_calibration_json(section));
 }
 
 }  // namespace armd::calibration

@@ -152,4 +152,12 @@ Status write_atomically(const std::filesystem::path& file, const std::string& te
     return Ok{};
 }
 
+Status save_section(const std::filesystem::path& file, std::string_view key, const nlohmann::ordered_json& value) {
+    auto text = read_text(file);
+    if (!text) return text.error();
+    auto replaced = replace_section(*text, key, value);
+    if (!replaced) return replaced.error();
+    return write_atomically(file, *replaced);
+}
+
 }  // namespace armd

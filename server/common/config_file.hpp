@@ -24,4 +24,8 @@ Result<std::string> read_text(const std::filesystem::path& file);
 // mode and owner. Error code "config_unwritable".
 Status write_atomically(const std::filesystem::path& file, const std::string& text);
 
+// The three together: `file` read, key's section replaced, written back atomically. Error codes:
+// "config_unreadable", "config_syntax", "config_unwritable".
+Status save_section(const std::filesystem::path& file, std::string_view key, const nlohmann::ordered_json& value);
+
 }  // namespace armd

@@ -15,6 +15,7 @@ void Device::start() { core_->start(); }
 void Device::stop() { core_->stop(); }
 void Device::connect(std::string url) { core_->connect(std::move(url)); }
 void Device::set_arm(arm::ArmConfig arm) { core_->set_arm(std::move(arm)); }
+void Device::set_sensor(sensor::SensorModel sensor) { core_->set_sensor(std::move(sensor)); }
 const DeviceState& Device::state() const { return core_->state(); }
 std::chrono::steady_clock::time_point Device::last_line_written() const { return core_->last_line_written(); }
 Subscription Device::subscribe(StateObserver observer) { return core_->subscribe(std::move(observer)); }

@@ -62,6 +62,8 @@ public:
     void connect(std::string url);
     // A new calibration: the joint angles the state reports are read through it from now on.
     void set_arm(arm::ArmConfig arm);
+    // This sensor's curve: the distance of every IR sample from now on is read through it.
+    void set_sensor(sensor::SensorModel sensor);
 
     const DeviceState& state() const;
     // When the latest command line was handed to the port (its write completed): for measuring

@@ -41,6 +41,7 @@ public:
     void stop();
     void connect(std::string url);
     void set_arm(arm::ArmConfig arm);
+    void set_sensor(sensor::SensorModel sensor) { sensor_ = std::move(sensor); }
 
     const DeviceState& state() const { return state_; }
     Clock::time_point last_line_written() const { return last_line_written_; }

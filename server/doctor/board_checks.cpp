@@ -94,25 +94,37 @@ asio::awaitable<Check> sensor_check(device::Device& device) {
 
 }  // namespace
 
-CalibrationState calibration_state(const calibration::ServoCalibrationSection& section) {
+CalibrationState calibration_state(const calibration::ServoCalibrationSection& servos,
+                                   const calibration::SensorCalibrationSection& sensor) {
     CalibrationState state;
-    state.version = section.latest_version();
-    if (!section.history.empty()) state.saved_at = iso_text(section.history.back().at);
+    state.version = servos.latest_version();
+    if (!servos.history.empty()) state.saved_at = iso_text(servos.history.back().at);
     for (const auto name : arm::kJointNames) {
-        if (!section.servos.contains(std::string(name))) state.unmeasured.emplace_back(name);
+        if (!servos.servos.contains(std::string(name))) state.unmeasured.emplace_back(name);
     }
+    state.sensor_version = sensor.latest_version();
+    if (!sensor.history.empty()) state.sensor_saved_at = iso_text(sensor.history.back().at);
     return state;
 }
 
 Check check_calibration(const CalibrationState& state) {
-    if (state.unmeasured.empty()) {
-        return pass("calibration", "every servo measured on this arm (version " + std::to_string(state.version) + ", " +
-                                       state.saved_at + ")");
-    }
-    std::string names;
-    for (const auto& joint : state.unmeasured) names += (names.empty() ? "" : ", ") + joint;
-    return fail("calibration", names + " still on the config's nominal figures",
-                "calibrate them: the page's Calibrate the servos panel (docs/commissioning.md)");
+    std::string servos;
+    for (const auto& joint : state.unmeasured) servos += (servos.empty() ? "" : ", ") + joint;
+    const std::string servos_found = servos.empty() ? "every servo measured on this arm (version " +
+                                                          std::to_string(state.version) + ", " + state.saved_at + ")"
+                                                    : servos + " still on the config's nominal figures";
+    const std::string sensor_found = state.sensor_version > 0 ? "the IR sensor swept (version " +
+                                                                    std::to_string(state.sensor_version) + ", " +
+                                                                    state.sensor_saved_at + ")"
+                                                              : "the IR sensor on the datasheet's typical curve";
+    const std::string found = servos_found + "; " + sensor_found;
+    if (!servos.empty())
+        return fail("calibration", found, "calibrate them in the page's Calibrate the servos panel, then sweep "
+                                          "the sensor (docs/commissioning.md)");
+    if (state.sensor_version == 0)
+        return fail("calibration", found, "sweep the sensor: the page's Calibrate the IR sensor panel "
+                                          "(docs/commissioning.md)");
+    return pass("calibration", found);
 }
 
 Check check_port(const std::string& port) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calibration/calibration_section.hpp"
+#include "calibration/sensor_calibration_section.hpp"
 #include "device/board_settings.hpp"
 #include "device/device.hpp"
 
@@ -25,15 +26,19 @@ struct Expectations {
     device::BoardSettings settings;               // what the config says the board should hold
 };
 
-// The servos' calibration, the config's servo_calibration section. It lives in the config, not
-// on the board, and the limits armd writes into EEPROM follow the config at every connect: a
-// flash cannot make it stale. What is checked is that every joint was measured on this arm.
+// The servos' and the sensor's calibration, the config's servo_calibration and
+// sensor_calibration sections. They live in the config, not on the board, and the limits armd
+// writes into EEPROM follow the config at every connect: a flash cannot make them stale. What is
+// checked is that every joint was measured on this arm and its sensor swept.
 struct CalibrationState {
     std::vector<std::string> unmeasured;  // joints still on the config's nominal figures
-    int version = 0;                      // of the latest calibration saved, 0 for none
+    int version = 0;                      // of the latest servo calibration saved, 0 for none
     std::string saved_at;                 // when, ISO 8601
+    int sensor_version = 0;               // of the latest sweep saved, 0 for none
+    std::string sensor_saved_at;
 };
-CalibrationState calibration_state(const calibration::ServoCalibrationSection& section);
+CalibrationState calibration_state(const calibration::ServoCalibrationSection& servos,
+                                   const calibration::SensorCalibrationSection& sensor);
 Check check_calibration(const CalibrationState& state);
 
 // The port, before anything opens it (an open resets the board): there, accessible, free.

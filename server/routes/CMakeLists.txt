@@ -12,6 +12,7 @@ add_library(armd_routes STATIC
     estop_routes.cpp
     firmware_routes.cpp
     calibration_routes.cpp
+    sensor_calibration_routes.cpp
     history_query.cpp
     history_routes.cpp
     http_errors.cpp

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "arm/arm_config.hpp"
+#include "calibration/sensor_calibrator.hpp"
 #include "calibration/servo_calibrator.hpp"
 #include "common/result.hpp"
 #include "device/device.hpp"
@@ -35,6 +36,7 @@ struct Domain {
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
     flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
     calibration::ServoCalibrator* calibrator = nullptr;  // the servos' guided calibration
+    calibration::SensorCalibrator* sensor_calibrator = nullptr;  // the IR sensor's sweep
     device::BoardSettings board_settings;            // what the config says the board holds
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.

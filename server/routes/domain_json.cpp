@@ -159,10 +159,34 @@ json object_json(const store::SortedObject& o) {
             {"raw_samples", o.raw_samples}};
 }
 
+namespace {
+
+template <typename T>
+json time_or_null(const T& t) {
+    return t ? json(iso_text(std::chrono::time_point_cast<std::chrono::microseconds>(*t))) : json(nullptr);
+}
+
+json error_or_null(const std::optional<Error>& error) {
+    return error ? json{{"code", error->code}, {"message", error->message}} : json(nullptr);
+}
+
+}  // namespace
+
+json sweep_json(const calibration::SweepStatus& s) {
+    json points = json::array();
+    for (const auto& p : s.points) points.push_back({{"distance_mm", p.distance_m * 1000}, {"volts", p.volts}});
+    return {{"state", calibration::to_string(s.state)},
+            {"points", points},
+            {"total", s.total},
+            {"record", s.saved ? json(calibration::sweep_record_json(*s.saved)) : json(nullptr)},
+            {"baseline_mm", s.baseline_m ? json(*s.baseline_m * 1000) : json(nullptr)},
+            {"started_at", time_or_null(s.started_at)},
+            {"finished_at", time_or_null(s.finished_at)},
+            {"error", error_or_null(s.error)}};
+}
+
 json flash_json(const flash::FlashStatus& f) {
-    auto time = [](const auto& t) {
-        return t ? json(iso_text(std::chrono::time_point_cast<std::chrono::microseconds>(*t))) : json(nullptr);
-    };
+    const auto time = [](const auto& t) { return time_or_null(t); };
     return {{"state", flash::to_string(f.state)},
             {"port", f.port},
             {"phase", flash::to_string(f.progress.phase)},
@@ -173,7 +197,7 @@ json flash_json(const flash::FlashStatus& f) {
             {"started_at", time(f.started_at)},
             {"finished_at", time(f.finished_at)},
             {"avrdude_ms", f.avrdude_duration ? json(f.avrdude_duration->count()) : json(nullptr)},
-            {"error", f.error ? json{{"code", f.error->code}, {"message", f.error->message}} : json(nullptr)}};
+            {"error", error_or_null(f.error)}};
 }
 
 }  // namespace armd::routes

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "arm/arm_config.hpp"
+#include "calibration/sensor_calibrator.hpp"
 #include "device/device_state.hpp"
 #include "flash/firmware_service.hpp"
 #include "sorting/job.hpp"
@@ -30,5 +31,7 @@ nlohmann::json job_json(const sorting::JobSnapshot& job);
 nlohmann::json stored_job_json(const store::Job& job);
 nlohmann::json object_json(const store::SortedObject& object);
 nlohmann::json flash_json(const flash::FlashStatus& flash);
+// The `sensor_sweep` topic and the sweep in GET /api/calibration/sensor.
+nlohmann::json sweep_json(const calibration::SweepStatus& sweep);
 
 }  // namespace armd::routes

@@ -240,11 +240,40 @@ void add_firmware(api::Router& r) {
                          {"flash", ref("FirmwareFlash")}}));
 }
 
+void add_sensor_calibration(api::Router& r) {
+    const json point = object({{"distance_mm", number("mm")}, {"volts", number("V")}});
+    r.add_schema("SweepRecord",
+                 object({{"version", integer()},
+                         {"at", string()},
+                         {"gain", with_description(number(), "this sensor's volts over the typical curve's")},
+                         {"offset_v", number("V")},
+                         {"fold_mm", with_description(nullable(number("mm")),
+                                                      "where the voltage peaked; null: still rising at the lowest point")},
+                         {"rms_error_mm", with_description(number("mm"), "the fitted curve's distance error, far branch")},
+                         {"max_error_mm", number("mm")},
+                         {"arm_time_s", with_description(number("s"), "on the board's clock")},
+                         {"points", array(object({{"distance_mm", number("mm")},
+                                                  {"volts", number("V")},
+                                                  {"fitted", with_description(boolean(), "on the far branch, in the fit")},
+                                                  {"residual_v", number("V")},
+                                                  {"error_mm", nullable(number("mm"))}}))}}));
+    r.add_schema("SensorSweep",
+                 object({{"state", text({"idle", "sweeping", "succeeded", "failed"})},
+                         {"points", with_description(array(point), "read so far, nearest first")},
+                         {"total", with_description(integer(), "the sweep's stops")},
+                         {"record", with_description(nullable(ref("SweepRecord")), "the fit, once saved")},
+                         {"baseline_mm", with_description(nullable(number("mm")), "measured again through the new curve")},
+                         {"started_at", nullable(string())},
+                         {"finished_at", nullable(string())},
+                         {"error", nullable(object({{"code", string()}, {"message", string()}}))}}));
+}
+
 }  // namespace
 
 void add_domain_schemas(api::Router& router) {
     add_device(router);
     add_firmware(router);
+    add_sensor_calibration(router);
     add_jobs(router);
     add_arm(router);
     add_poses(router);

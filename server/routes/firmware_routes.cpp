@@ -47,7 +47,7 @@ boost::asio::awaitable<api::Response> doctor(Domain& d) {
     json checks = json::array();
     bool all_ok = true;
     auto found = co_await doctor::check_board(*d.device, expected);
-    found.push_back(doctor::check_calibration(doctor::calibration_state(d.calibrator->section())));
+    found.push_back(doctor::check_calibration(doctor::calibration_state(d.calibrator->section(), d.sensor_calibrator->section())));
     for (const auto& check : found) {
         checks.push_back({{"name", check.name}, {"ok", check.ok}, {"found", check.found},
                           {"fix", check.ok ? json(nullptr) : json(check.fix)}});

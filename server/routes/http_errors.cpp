@@ -8,7 +8,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 24> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 25> kStatuses = {{
     {"job_running", 409},
     {"flash_running", 409},
     {"port_busy", 409},
@@ -16,6 +16,7 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 24> kStatuses = {{
     {"invalid_transition", 409},
     {"job_not_running", 409},
     {"motion_running", 409},
+    {"sweep_running", 409},
     {"not_found", 404},
     {"unknown_job", 404},
     {"unknown_pose", 404},

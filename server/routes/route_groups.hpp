@@ -12,6 +12,7 @@ void add_move_routes(api::Server& server, Domain& d);
 void add_estop_routes(api::Server& server, Domain& d);
 void add_firmware_routes(api::Server& server, Domain& d);
 void add_calibration_routes(api::Server& server, Domain& d);
+void add_sensor_calibration_routes(api::Server& server, Domain& d);
 void add_job_routes(api::Server& server, Domain& d);
 void add_history_routes(api::Server& server, Domain& d);
 void add_arm_routes(api::Server& server, Domain& d);

@@ -14,6 +14,7 @@ void add_routes(api::Server& server, Domain& domain) {
     add_estop_routes(server, domain);
     add_firmware_routes(server, domain);
     add_calibration_routes(server, domain);
+    add_sensor_calibration_routes(server, domain);
     add_job_routes(server, domain);
     add_history_routes(server, domain);
     add_arm_routes(server, domain);

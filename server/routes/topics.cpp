@@ -31,7 +31,7 @@ constexpr TopicSpec kTopics[] = {
     {"ir", api::TopicKind::sample, "IrSample"},  {"joints", api::TopicKind::sample, "Arm"},
     {"link", api::TopicKind::event, "Link"},     {"job", api::TopicKind::event, "Job"},
     {"object", api::TopicKind::event, "SortedObject"}, {"carried_object", api::TopicKind::event, "CarriedObject"},
-    {"firmware", api::TopicKind::event, "FirmwareFlash"},
+    {"firmware", api::TopicKind::event, "FirmwareFlash"}, {"sensor_sweep", api::TopicKind::event, "SensorSweep"},
 };
 
 }  // namespace
@@ -59,6 +59,9 @@ void Topics::bind() {
     });
     flash_ = d_.firmware->subscribe([this](const flash::FlashStatus& flash) {
         (void)server_.hub().publish("firmware", flash_json(flash));
+    });
+    sweep_ = d_.sensor_calibrator->subscribe([this](const calibration::SweepStatus& sweep) {
+        (void)server_.hub().publish("sensor_sweep", sweep_json(sweep));
     });
     carried_ = d_.sorting->subscribe_carried([this](const sorting::CarriedObjectEvent& carried) {
         (void)server_.hub().publish("carried_object", carried_json(carried));

@@ -28,6 +28,7 @@ private:
     device::Subscription objects_;
     device::Subscription carried_;
     device::Subscription flash_;
+    device::Subscription sweep_;
     nlohmann::json last_joints_;
     std::optional<device::LinkState> last_link_;
 };

@@ -18,6 +18,7 @@ add_library(armd_sorting STATIC
     motion_executor.cpp
     plan_runner.cpp
     sensor_reading.cpp
+    sensor_sweep.cpp
     sort_cycle.cpp
     sort_mode.cpp
     sort_settings.cpp

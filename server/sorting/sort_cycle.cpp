@@ -100,6 +100,10 @@ awaitable<Result<Look>> SortCycle::look() {
     co_return look;
 }
 
+awaitable<Status> SortCycle::move_straight(const arm::Pose& to, const char* what) {
+    co_return co_await run(motion::plan_straight_line(ctx_.model, state_, to), what);
+}
+
 double SortCycle::grasp_height(double object_height_m) const {
     const auto& c = ctx_.config.settings.clearances;
     return std::min(object_height_m, std::max(c.min_grasp_height_m, c.grasp_fraction * object_height_m));

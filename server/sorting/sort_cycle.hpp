@@ -65,6 +65,8 @@ public:
     boost::asio::awaitable<Status> lower(const Destination& destination, double object_height_m);
     boost::asio::awaitable<Status> let_go(const Destination& destination, double object_height_m);
     boost::asio::awaitable<Status> return_to_measure_pose();
+    // The grip point along a straight line to `to` (the sensor's sweep over the empty area).
+    boost::asio::awaitable<Status> move_straight(const arm::Pose& to, const char* what);
 
     // For an object found in the jaws when a job starts: where the arm stands, from the device.
     Status sync_with_device();

@@ -53,6 +53,26 @@ Status SortingService::set_arm(const arm::ArmConfig& arm) {
     return Ok{};
 }
 
+Status SortingService::set_sensor(sensor::SensorModel sensor) {
+    if (busy()) return make_error("job_running", "a job or a calibration is running; stop it first");
+    sensor_ = std::move(sensor);
+    return Ok{};
+}
+
+awaitable<Result<SweepResult>> SortingService::sweep_sensor(
+    std::function<void(const sensor::SweepPoint&, std::size_t, std::size_t)> on_point) {
+    if (busy()) co_return make_error("job_running", "the sensor cannot be swept while a job or a calibration runs");
+    auto stops = plan_sensor_sweep(model_, config_.poses.measure);
+    if (!stops) co_return stops.error();
+    auto claim = motion_.claim_for_job();
+    if (!claim) co_return claim.error();
+    calibrating_ = true;
+    auto swept = co_await run_sensor_sweep(SortContext{device_, motion_, **claim, model_, sensor_, config_}, *stops,
+                                           on_point);
+    calibrating_ = false;
+    co_return swept;
+}
+
 std::optional<JobSnapshot> SortingService::current_job() const {
     if (job_) return job_->snapshot();
     return last_;

@@ -19,6 +19,7 @@
 #include "sorting/job.hpp"
 #include "sorting/job_runner.hpp"
 #include "sorting/motion_executor.hpp"
+#include "sorting/sensor_sweep.hpp"
 #include "sorting/sorting_config.hpp"
 #include "store/store.hpp"
 
@@ -73,8 +74,15 @@ public:
     // would be after a restart. Error codes: "job_running", "motion_running" (409),
     // "invalid_settings" (the motion model refuses it).
     Status set_arm(const arm::ArmConfig& arm);
+    // This sensor's curve, in effect for every later reading. Error code "job_running".
+    Status set_sensor(sensor::SensorModel sensor);
+    // The sensor's sweep over the empty area (sensor_sweep.hpp), under the arm's claim like the
+    // baseline's. Error codes: "job_running", "motion_running", plan_sensor_sweep's, the sweep's.
+    boost::asio::awaitable<Result<SweepResult>> sweep_sensor(
+        std::function<void(const sensor::SweepPoint&, std::size_t index, std::size_t total)> on_point);
 
     const SortingConfig& config() const { return config_; }
+    const motion::MotionModel& model() const { return model_; }
     MotionExecutor& motion() { return motion_; }
     // For GET /api/poses: every pose in joints (deg) and its grip point (mm), the slot grids,
     // and the thresholds.

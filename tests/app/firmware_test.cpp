@@ -40,7 +40,8 @@ TEST_F(Firmware, TheBoardsChecksPassOnTheSimulatedArmAndTheMissingCalibrationIsN
     EXPECT_EQ(names, (std::vector<std::string>{"board", "firmware", "reset_cause", "settings", "servos", "sensor", "calibration"}));
     EXPECT_EQ(failed, std::vector<std::string>{"calibration"}) << body.dump(2);
     const auto& calibration = body["checks"][6];
-    EXPECT_EQ(calibration["found"], "base, shoulder, elbow, wrist, wrist_rotate still on the config's nominal figures");
+    EXPECT_EQ(calibration["found"], "base, shoulder, elbow, wrist, wrist_rotate still on the config's nominal figures; "
+                                     "the IR sensor on the datasheet's typical curve");
     EXPECT_NE(calibration["fix"].get<std::string>().find("Calibrate the servos"), std::string::npos);
 }
 

@@ -9,93 +9,12 @@
 #include <unistd.h>
 
 #include "fixture.hpp"
+#include "servo_operator.hpp"
 
 namespace armd::app::test {
 namespace {
 
 using nlohmann::json;
-
-constexpr const char* kJoints[] = {"base", "shoulder", "elbow", "wrist", "wrist_rotate"};
-// Angles to check each joint at, the others upright: spread over its range, clear of the table.
-const std::vector<std::vector<double>> kCheckAngles = {
-    {-80, -40, 0, 40, 80}, {50, 90, 120, 160}, {-150, -110, -60, -15}, {-80, -40, 0, 40, 80}, {-80, -40, 0, 40, 80}};
-const std::vector<double> kUpright = {0, 90, -90, 0, 0};
-
-class Operator {
-public:
-    Operator(ServeProcess& server, std::string lease) : server_(server), lease_(std::move(lease)) {}
-
-    Reply post(const std::string& target, const json& body = nullptr) { return server_.post(target, body, lease_); }
-    double true_deg(int joint) {
-        return server_.get("/api/sim").json()["joints_deg"][static_cast<std::size_t>(joint)].get<double>();
-    }
-    void move_to(const std::vector<double>& angles_deg) {
-        const auto reply = post("/api/move/joints", {{"angles_deg", angles_deg}, {"gripper_mm", 30}});
-        ASSERT_EQ(reply.status, 200) << reply.body;
-        settle();
-    }
-    // The eye reads the arm once it has stopped.
-    void settle() {
-        EXPECT_TRUE(eventually([&] {
-            for (const auto& servo : server_.get("/api/sim").json()["servos"]) {
-                if (servo["moving"].get<bool>()) return false;
-            }
-            return true;
-        }));
-    }
-    // The largest difference between where a joint was sent and where it went, over its checks.
-    double worst_error_deg(int joint) {
-        double worst = 0;
-        const auto reach = server_.get("/api/calibration/servos").json()["joints"][static_cast<std::size_t>(joint)]["reach_deg"];
-        for (double angle : kCheckAngles[static_cast<std::size_t>(joint)]) {
-            angle = std::clamp(angle, reach[0].get<double>() + 0.5, reach[1].get<double>() - 0.5);
-            std::vector<double> pose = kUpright;
-            pose[static_cast<std::size_t>(joint)] = angle;
-            move_to(pose);
-            worst = std::max(worst, std::abs(true_deg(joint) - angle));
-        }
-        return worst;
-    }
-    // To the drawn pose, then jogged by what the eye sees until the arm matches it to the
-    // servo's resolution (1 µs, about 0.1°). Each jog's effect tells how far the next must go,
-    // and which way: a reversed servo turns the other way than the config says.
-    void match_reference(int joint, const json& reference) {
-        std::vector<double> pose = reference["pose_deg"].get<std::vector<double>>();
-        move_to(pose);
-        const double target = reference["angle_deg"].get<double>();
-        double gain = 1.0;  // true degrees per commanded degree, as seen so far
-        for (int step = 0; step < 8; ++step) {
-            const double seen = true_deg(joint);
-            const double off = target - seen;
-            if (std::abs(off) < 0.06) break;
-            const double jog_deg = std::clamp(off / gain, -30.0, 30.0);
-            const auto jog = post("/api/jog", {{"joint", kJoints[joint]}, {"step_deg", jog_deg}});
-            ASSERT_EQ(jog.status, 200) << jog.body;
-            settle();
-            const double moved = true_deg(joint) - seen;
-            if (std::abs(jog_deg) > 0.5) gain = moved / jog_deg;
-        }
-        EXPECT_NEAR(true_deg(joint), target, 0.1) << kJoints[joint] << " could not be jogged onto its reference";
-    }
-    void calibrate(int joint) {
-        const std::string path = std::string("/api/calibration/servos/") + kJoints[joint];
-        const auto references = server_.get("/api/calibration/servos").json()["joints"][static_cast<std::size_t>(joint)]["references"];
-        for (int n = 0; n < 2; ++n) {
-            match_reference(joint, references[static_cast<std::size_t>(n)]);
-            const auto recorded = post(path + "/references/" + std::to_string(n + 1));
-            ASSERT_EQ(recorded.status, 200) << recorded.body;
-            EXPECT_TRUE(recorded.json()["references"][static_cast<std::size_t>(n)]["recorded_us"].is_number());
-        }
-        const auto saved = post(path);
-        ASSERT_EQ(saved.status, 200) << saved.body;
-        EXPECT_EQ(saved.json()["record"]["joint"], kJoints[joint]);
-        EXPECT_TRUE(saved.json()["joint"]["measured"].get<bool>());
-    }
-
-private:
-    ServeProcess& server_;
-    std::string lease_;
-};
 
 // The whole procedure on `server`'s unit; `label` names it in the figures.
 void calibrate_every_joint(ServeProcess& server, const std::string& label) {
@@ -117,7 +36,10 @@ void calibrate_every_joint(ServeProcess& server, const std::string& label) {
     EXPECT_EQ(state["history"][4]["joint"], "wrist_rotate");
     const auto doctor = server.get("/api/doctor").json();
     ASSERT_EQ(doctor["checks"].back()["name"], "calibration");
-    EXPECT_TRUE(doctor["checks"].back()["ok"].get<bool>()) << doctor.dump(2);
+    // The servos pass; the sensor is still to be swept.
+    EXPECT_EQ(doctor["checks"].back()["found"].get<std::string>().find("every servo measured on this arm"), 0u)
+        << doctor.dump(2);
+    EXPECT_FALSE(doctor["checks"].back()["ok"].get<bool>()) << doctor.dump(2);
 }
 
 class UnitCalibration : public ::testing::TestWithParam<unsigned> {};

@@ -25,6 +25,9 @@ function required(name, fallback) {
   return value;
 }
 
+// A file of this checkout, by its path from the repository's root.
+export const repoPath = (relative) => join(repoRoot, relative);
+
 export const config = {
   armd: () => required('ARMD_BIN'),
   webRoot: () => required('ARMD_WEB_ROOT', join(repoRoot, 'web', 'dist')),

@@ -100,21 +100,30 @@ TEST(BoardChecks, AMissingPortIsNamedBeforeAnythingOpensIt) {
     EXPECT_NE(check.found.find("no such port"), std::string::npos) << check.found;
 }
 
-// Kept in the config, not on the board: what is checked is that every joint was measured.
-TEST(CalibrationCheck, EveryJointMeasuredPassesAndTheOthersAreNamed) {
+// Kept in the config, not on the board: what is checked is that every joint was measured and
+// the sensor swept.
+TEST(CalibrationCheck, EveryJointMeasuredAndTheSensorSweptPassesAndWhatIsMissingIsNamed) {
     calibration::ServoCalibrationSection section;
+    calibration::SensorCalibrationSection sensor;
     for (const auto name : {"base", "shoulder"}) section.servos[name] = {1500, 573, 1};
-    const auto partial = check_calibration(calibration_state(section));
+    const auto partial = check_calibration(calibration_state(section, sensor));
     EXPECT_FALSE(partial.ok);
-    EXPECT_EQ(partial.found, "elbow, wrist, wrist_rotate still on the config's nominal figures");
+    EXPECT_EQ(partial.found, "elbow, wrist, wrist_rotate still on the config's nominal figures; the IR sensor on the "
+                             "datasheet's typical curve");
     for (const auto name : {"elbow", "wrist", "wrist_rotate"}) section.servos[name] = {1500, 573, 1};
     calibration::CalibrationRecord latest;
     latest.version = 7;
     latest.at = parse_iso("2026-12-17T19:02:11Z").value();
     section.history.push_back(latest);
-    const auto full = check_calibration(calibration_state(section));
+    const auto servos_only = check_calibration(calibration_state(section, sensor));
+    EXPECT_FALSE(servos_only.ok);
+    EXPECT_NE(servos_only.fix.find("sweep the sensor"), std::string::npos) << servos_only.fix;
+    sensor.gain = 0.95;
+    sensor.history.push_back({.version = 2, .at = parse_iso("2026-12-17T20:02:11Z").value(), .fit = {}, .arm_time_s = 20});
+    const auto full = check_calibration(calibration_state(section, sensor));
     EXPECT_TRUE(full.ok) << full.found;
-    EXPECT_EQ(full.found, "every servo measured on this arm (version 7, 2026-12-17T19:02:11.000Z)");
+    EXPECT_EQ(full.found, "every servo measured on this arm (version 7, 2026-12-17T19:02:11.000Z); the IR sensor "
+                          "swept (version 2, 2026-12-17T20:02:11.000Z)");
 }
 
 }  // namespace

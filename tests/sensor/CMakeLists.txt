@@ -1,4 +1,4 @@
-add_executable(armd_sensor_tests ir_curve_test.cpp adc_test.cpp sensor_config_test.cpp)
+add_executable(armd_sensor_tests ir_curve_test.cpp adc_test.cpp sensor_config_test.cpp curve_fit_test.cpp)
 target_link_libraries(armd_sensor_tests PRIVATE armd_sensor GTest::gtest_main)
 armd_warnings(armd_sensor_tests)
 gtest_discover_tests(armd_sensor_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sensor)

@@ -110,6 +110,11 @@ const SHAPES = {
   reference: { angle_deg: 'number', looks_like: 'string', pose_deg: 'array', recorded_us: 'number|null' },
   servoMapping: { neutral_us: 'number', neutral_deg: 'number', us_per_deg: 'number', direction: 'integer', min_us: 'number', max_us: 'number' },
   calibrationRecord: { version: 'integer', at: 'string', joint: 'string', references: 'array', before: 'object', after: 'object' },
+  sensorCalibration: { version: 'integer', gain: 'number|null', offset_v: 'number|null', typical: 'array', curve: 'array', ambiguous_below_mm: 'number', sweep: 'object', history: 'array' },
+  sweep: { state: 'string', points: 'array', total: 'integer', record: 'object|null', baseline_mm: 'number|null', started_at: 'string|null', finished_at: 'string|null', error: 'object|null' },
+  sweepPoint: { distance_mm: 'number', volts: 'number' },
+  sweepRecord: { version: 'integer', at: 'string', gain: 'number', offset_v: 'number', fold_mm: 'number|null', rms_error_mm: 'number', max_error_mm: 'number', arm_time_s: 'number', points: 'array' },
+  fittedPoint: { distance_mm: 'number', volts: 'number', fitted: 'boolean', residual_v: 'number', error_mm: 'number|null' },
   flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
 };
 
@@ -327,6 +332,44 @@ export function readCalibrationSaved(raw, where = 'POST /api/calibration/servos/
   return {
     record: saved.record && read(saved.record, `${where}.record`, SHAPES.calibrationRecord),
     joint: saved.joint && readCalibratedJoint(saved.joint, `${where}.joint`),
+  };
+}
+
+// One saved sweep: the fit, its residuals, and every point with its error through the fit.
+export function readSweepRecord(raw, where = 'record') {
+  const record = read(raw, where, SHAPES.sweepRecord);
+  return { ...record, points: list(record.points ?? [], `${where}.points`).map((p, i) => read(p, `${where}.points[${i}]`, SHAPES.fittedPoint)) };
+}
+
+// The `sensor_sweep` topic and POST /api/calibration/sensor/sweep: the points read so far and,
+// once saved, the fit.
+export function readSweep(raw, where = 'sensor_sweep') {
+  const sweep = read(raw, where, SHAPES.sweep);
+  return {
+    ...sweep,
+    points: list(sweep.points ?? [], `${where}.points`).map((p, i) => read(p, `${where}.points[${i}]`, SHAPES.sweepPoint)),
+    record: sweep.record && readSweepRecord(sweep.record, `${where}.record`),
+    error: sweep.error && read(sweep.error, `${where}.error`, SHAPES.error),
+  };
+}
+
+function readCurve(raw, where) {
+  return list(raw ?? [], where).map((pair, i) => {
+    const ok = Array.isArray(pair) && pair.length === 2 && pair.every((v) => KINDS.number(v));
+    if (!ok) reportViolation(`${where}[${i}]`, `expected [distance_mm, volts], got ${shown(pair)}`);
+    return ok ? { distance_mm: pair[0], volts: pair[1] } : null;
+  }).filter(Boolean);
+}
+
+// GET /api/calibration/sensor: the curve in effect beside the typical one, the sweep, the history.
+export function readSensorCalibration(raw, where = 'GET /api/calibration/sensor') {
+  const all = read(raw, where, SHAPES.sensorCalibration);
+  return {
+    ...all,
+    typical: readCurve(all.typical, `${where}.typical`),
+    curve: readCurve(all.curve, `${where}.curve`),
+    sweep: all.sweep && readSweep(all.sweep, `${where}.sweep`),
+    history: list(all.history ?? [], `${where}.history`).map((r, i) => readSweepRecord(r, `${where}.history[${i}]`)),
   };
 }
 

@@ -20,6 +20,7 @@ import { mountStatsPanel } from './stats-panel.js';
 import { mountTeachPanel, loadPoses } from './teach-panel.js';
 import { mountFirmwarePanel, loadFirmware } from './firmware-panel.js';
 import { mountCalibrationPanel, loadCalibration } from './calibration-panel.js';
+import { mountSensorPanel, loadSensorCalibration } from './sensor-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
@@ -28,6 +29,7 @@ function loadReferenceData() {
   loadHistory();
   loadFirmware();
   loadCalibration();
+  loadSensorCalibration();
 }
 
 // When the server comes back (or the token is corrected) the model, poses and history may have
@@ -61,6 +63,7 @@ function start() {
   mountStatsPanel();
   mountTeachPanel();
   mountCalibrationPanel();
+  mountSensorPanel();
   mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
@@ -73,6 +76,7 @@ function start() {
   loadPoses();
   loadFirmware();
   loadCalibration();
+  loadSensorCalibration();
   reloadWhenBack();
 }
 
