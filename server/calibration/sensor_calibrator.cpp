@@ -30,16 +30,16 @@ SensorCalibrator::SensorCalibrator(asio::any_io_executor executor, sorting::Sort
 Status SensorCalibrator::start() {
     if (busy()) return make_error("sweep_running", "the sensor's sweep is already running");
     if (sorting_.busy()) return make_error("job_running", "a job or a calibration is running; stop it first");
-    if (auto stops = sorting::plan_sensor_sweep(sorting_.model(), sorting_.config().poses.measure); !stops)
-        return stops.error();
+    auto stops = sorting::plan_sensor_sweep(sorting_.model(), sorting_.config().poses.measure);
+    if (!stops) return stops.error();
     status_ = SweepStatus{.state = SweepState::sweeping, .started_at = std::chrono::system_clock::now()};
     observers_.publish(status_);
-    asio::co_spawn(executor_, run(), asio::detached);
+    asio::co_spawn(executor_, run(std::move(stops).value()), asio::detached);
     return Ok{};
 }
 
-asio::awaitable<void> SensorCalibrator::run() {
-    auto swept = co_await sorting_.sweep_sensor([this](const sensor::SweepPoint& point, std::size_t, std::size_t total) {
+asio::awaitable<void> SensorCalibrator::run(std::vector<sorting::SweepStop> stops) {
+    auto swept = co_await sorting_.sweep_sensor(std::move(stops), [this](const sensor::SweepPoint& point, std::size_t, std::size_t total) {
         status_.points.push_back(point);
         status_.total = total;
         observers_.publish(status_);

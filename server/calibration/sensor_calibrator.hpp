@@ -53,7 +53,7 @@ public:
     }
 
 private:
-    boost::asio::awaitable<void> run();
+    boost::asio::awaitable<void> run(std::vector<sorting::SweepStop> stops);
     Result<SweepRecord> fit_and_save(const sorting::SweepResult& swept);
     void finish(std::optional<Error> error);
 

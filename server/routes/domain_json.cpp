@@ -186,7 +186,6 @@ json sweep_json(const calibration::SweepStatus& s) {
 }
 
 json flash_json(const flash::FlashStatus& f) {
-    const auto time = [](const auto& t) { return time_or_null(t); };
     return {{"state", flash::to_string(f.state)},
             {"port", f.port},
             {"phase", flash::to_string(f.progress.phase)},
@@ -194,8 +193,8 @@ json flash_json(const flash::FlashStatus& f) {
             {"baud", f.progress.baud ? json(f.progress.baud) : json(nullptr)},
             {"image_version", f.image_version ? json(*f.image_version) : json(nullptr)},
             {"board_version", f.board_version ? json(*f.board_version) : json(nullptr)},
-            {"started_at", time(f.started_at)},
-            {"finished_at", time(f.finished_at)},
+            {"started_at", time_or_null(f.started_at)},
+            {"finished_at", time_or_null(f.finished_at)},
             {"avrdude_ms", f.avrdude_duration ? json(f.avrdude_duration->count()) : json(nullptr)},
             {"error", error_or_null(f.error)}};
 }

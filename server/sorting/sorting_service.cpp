@@ -60,14 +60,12 @@ Status SortingService::set_sensor(sensor::SensorModel sensor) {
 }
 
 awaitable<Result<SweepResult>> SortingService::sweep_sensor(
-    std::function<void(const sensor::SweepPoint&, std::size_t, std::size_t)> on_point) {
+    std::vector<SweepStop> stops, std::function<void(const sensor::SweepPoint&, std::size_t, std::size_t)> on_point) {
     if (busy()) co_return make_error("job_running", "the sensor cannot be swept while a job or a calibration runs");
-    auto stops = plan_sensor_sweep(model_, config_.poses.measure);
-    if (!stops) co_return stops.error();
     auto claim = motion_.claim_for_job();
     if (!claim) co_return claim.error();
     calibrating_ = true;
-    auto swept = co_await run_sensor_sweep(SortContext{device_, motion_, **claim, model_, sensor_, config_}, *stops,
+    auto swept = co_await run_sensor_sweep(SortContext{device_, motion_, **claim, model_, sensor_, config_}, stops,
                                            on_point);
     calibrating_ = false;
     co_return swept;

@@ -76,10 +76,10 @@ public:
     Status set_arm(const arm::ArmConfig& arm);
     // This sensor's curve, in effect for every later reading. Error code "job_running".
     Status set_sensor(sensor::SensorModel sensor);
-    // The sensor's sweep over the empty area (sensor_sweep.hpp), under the arm's claim like the
-    // baseline's. Error codes: "job_running", "motion_running", plan_sensor_sweep's, the sweep's.
+    // The sensor's sweep over the empty area through `stops` (plan_sensor_sweep), under the arm's
+    // claim like the baseline's. Error codes: "job_running", "motion_running", the sweep's.
     boost::asio::awaitable<Result<SweepResult>> sweep_sensor(
-        std::function<void(const sensor::SweepPoint&, std::size_t index, std::size_t total)> on_point);
+        std::vector<SweepStop> stops, std::function<void(const sensor::SweepPoint&, std::size_t index, std::size_t total)> on_point);
 
     const SortingConfig& config() const { return config_; }
     const motion::MotionModel& model() const { return model_; }
