@@ -36,11 +36,17 @@
 #include "api/server.hpp"
 #include "api/server_state.hpp"
 #include "arm/config_loader.hpp"
+#include "calibration/calibration_section.hpp"
+#include "calibration/sensor_calibration_section.hpp"
+#include "calibration/sensor_calibrator.hpp"
+#include "calibration/servo_calibrator.hpp"
 #include "device/board_settings.hpp"
+#include "flash/firmware_service.hpp"
 #include "motion/motion_model.hpp"
 #include "routes/routes.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_config.hpp"
+#include "store/history_reader.hpp"
 #include "store/store.hpp"
 
 namespace {
@@ -68,16 +74,24 @@ T must(Result<T> result, std::string_view what) {
 }
 
 // The shipped config, loaded once as app/app_config.cpp loads it (that file belongs to the armd
-// executable). Teaching and calibrating save into the config file: they get a scratch copy.
+// executable). It ships uncalibrated, so the nominal arm and sensor are the ones in effect.
+// Teaching and calibrating save into the config file: they get a scratch copy.
 struct Config {
     fs::path file;
     arm::ArmConfig arm;
     sensor::SensorModel sensor;
     sorting::SortingConfig sorting;
     motion::MotionModel motion;
+    calibration::ServoCalibrationSection servos;
+    calibration::SensorCalibrationSection swept;
+    // The history's reader only serves GET routes, which this fuzzer never sends: one empty
+    // database for every input keeps the domain wired as the app wires it.
+    std::optional<store::Store> history_store;
+    std::unique_ptr<store::HistoryReader> history;
 
     Config() : file(fs::temp_directory_path() / ("armd-fuzz-" + std::to_string(::getpid()))) {
         fs::create_directories(file);
+        const fs::path database = file / "history.db";
         file /= "al5d.json";
         fs::copy_file(ARMD_FUZZ_CONFIG, file, fs::copy_options::overwrite_existing);
         arm = must(arm::load_arm_config(file), "arm config");
@@ -86,8 +100,16 @@ struct Config {
         sensor = must(sensor::sensor_model_from_config(document), "sensor config");
         sorting = must(sorting::parse_sorting_config(document, arm), "sorting config");
         motion = must(motion::make_motion_model(arm, {}), "motion model");
+        servos = must(calibration::parse_servo_calibration(document, arm), "servo calibration");
+        swept = must(calibration::parse_sensor_calibration(document), "sensor calibration");
+        history_store.emplace(must(store::Store::open(database.string()), "history store"));
+        history = must(store::HistoryReader::open(database.string()), "history reader");
     }
-    ~Config() { fs::remove_all(file.parent_path()); }
+    ~Config() {
+        history.reset();
+        history_store.reset();
+        fs::remove_all(file.parent_path());
+    }
 };
 
 const Config& config() {
@@ -100,20 +122,25 @@ struct Appliance {
         : store(must(store::Store::open(":memory:"), "store")),
           device(io.get_executor(), {.settings = device::board_settings_from_arm(c.arm)}, c.arm, c.sensor),
           sorting(io.get_executor(), device, store, c.motion, c.sensor, c.sorting, c.file),
+          // No image to flash: a flash request is parsed and validated, then refused (no_image)
+          // before any port is opened or avrdude run.
+          firmware(io.get_executor(), device, c.file.parent_path() / "no-such-image.hex",
+                   flash::LinkHooks{.release_link = [this] { return release_link(); }, .restore_link = [](const std::string&) {}}),
+          calibrator(device, c.file, c.arm, c.servos, [](const arm::ArmConfig&) -> Status { return Ok{}; }),
+          sensor_calibrator(io.get_executor(), sorting, c.file, c.sensor, c.swept,
+                            [](const sensor::SensorModel&) -> Status { return Ok{}; }),
           domain{.executor = io.get_executor(), .arm = c.arm, .motion = c.motion, .sensor = c.sensor,
-                 .store = &store, .device = &device, .sorting = &sorting, .motion_exec = &sorting.motion(),
+                 .store = &store, .history = c.history.get(), .device = &device, .sorting = &sorting,
+                 .motion_exec = &sorting.motion(), .firmware = &firmware, .calibrator = &calibrator,
+                 .sensor_calibrator = &sensor_calibrator,
                  // The real connect opens whatever port, pty or host the body names.
                  .connect = [](std::string) -> net::awaitable<Status> {
                      co_return make_error("link_refused", "the fuzzer opens no links");
                  },
-                 .disconnect = [this]() -> Status {
-                     sorting.motion().cancel(make_error("link_down", "disconnected by the operator"));
-                     device.stop();
-                     return Ok{};
-                 }},
+                 .disconnect = [this] { return release_link(); }},
           server(io, {}, kToken),
           state(std::make_shared<api::ServerState>(io, api::ServerConfig{}, kToken)) {
-        routes::add_routes(server, domain);
+        must(routes::add_routes(server, domain), "the domain routes");
         // handle_request runs on a ServerState, which the Server keeps private: the domain routes
         // are copied onto one of our own, beside the built-in routes the Server would add.
         api::add_builtin_routes(*state);
@@ -129,10 +156,19 @@ struct Appliance {
         }
     }
 
+    Status release_link() {
+        sorting.motion().cancel(make_error("link_down", "disconnected by the operator"));
+        device.stop();
+        return Ok{};
+    }
+
     net::io_context io;
     store::Store store;
     device::Device device;
     sorting::SortingService sorting;
+    flash::FirmwareService firmware;
+    calibration::ServoCalibrator calibrator;
+    calibration::SensorCalibrator sensor_calibrator;
     routes::Domain domain;
     api::Server server;
     std::shared_ptr<api::ServerState> state;
@@ -163,20 +199,15 @@ bool is_error_body(const std::string& body) {
     return code != error->end() && code->is_string() && !code->get<std::string>().empty();
 }
 
-}  // namespace
-
-// Byte 0: bits 0-6 pick a domain route that may take a body, bit 7 whether the client holds the
-// lease. The rest is the body.
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size == 0) return 0;
-    const std::string body(reinterpret_cast<const char*>(data) + 1, size - 1);
+// One request to the `index`th domain route that may take a body, with or without the lease.
+void check_route(std::size_t index, bool with_lease, const std::string& body) {
     Appliance app(config());
-    const api::Route& route = *app.with_body[(data[0] & 0x7F) % app.with_body.size()];
+    const api::Route& route = *app.with_body[index % app.with_body.size()];
 
     api::Request request{.method = route.method, .target = armd::fuzz::concrete_path(route.pattern),
                          .headers = {{"x-api-key", kToken}, {"content-type", "application/json"}},
                          .body = body, .client_address = kClient};
-    if (data[0] & 0x80) {
+    if (with_lease) {
         auto lease = app.state->lease.take("fuzz", std::nullopt, std::nullopt, api::ControlLease::Clock::now());
         if (!lease) fail("a free lease could not be taken", lease.error().message);
         request.headers.emplace_back("x-lease-id", lease->id);
@@ -192,5 +223,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (response->content_type == "application/json" && !response->body.empty() &&
         !json::accept(response->body))
         fail(answered + " (not JSON)", body);
+}
+
+}  // namespace
+
+// Every route once with an empty object, with and without the lease, before any mutation: the
+// seed corpus names routes by index, which shifts as routes are added, so a new route would
+// otherwise wait for the mutator to find it.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    const std::size_t routes = Appliance(config()).with_body.size();
+    for (std::size_t index = 0; index < routes; ++index) {
+        check_route(index, false, "{}");
+        check_route(index, true, "{}");
+    }
+    return 0;
+}
+
+// Byte 0: bits 0-6 pick a domain route that may take a body, bit 7 whether the client holds the
+// lease. The rest is the body.
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return 0;
+    check_route(data[0] & 0x7F, (data[0] & 0x80) != 0, std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
     return 0;
 }

@@ -151,7 +151,7 @@ Status Appliance::start() {
         domain_.device_url = sim_->pty_path();
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
     }
-    routes::add_routes(*server_, domain_);
+    if (auto added = routes::add_routes(*server_, domain_); !added) return added;
     topics_->bind();
     metrics_->bind();
     if (!domain_.device_url.empty()) {

@@ -1,11 +1,39 @@
 #include "routes/routes.hpp"
 
+#include <string>
+
 #include "routes/domain_schemas.hpp"
 #include "routes/route_groups.hpp"
 
 namespace armd::routes {
 
-void add_routes(api::Server& server, Domain& domain) {
+namespace {
+
+std::string unwired(const Domain& d) {
+    std::string names;
+    const auto check = [&names](const void* service, const char* name) {
+        if (service) return;
+        names += names.empty() ? "" : ", ";
+        names += name;
+    };
+    check(d.store, "store");
+    check(d.history, "history");
+    check(d.device, "device");
+    check(d.sorting, "sorting");
+    check(d.motion_exec, "motion_exec");
+    check(d.firmware, "firmware");
+    check(d.calibrator, "calibrator");
+    check(d.sensor_calibrator, "sensor_calibrator");
+    if (!d.connect) check(nullptr, "connect");
+    if (!d.disconnect) check(nullptr, "disconnect");
+    return names;
+}
+
+}  // namespace
+
+Status add_routes(api::Server& server, Domain& domain) {
+    if (const auto names = unwired(domain); !names.empty())
+        return make_error("domain_unwired", "the routes' domain lacks: " + names);
     add_domain_schemas(server.router());
     add_status_routes(server, domain);
     add_connection_routes(server, domain);
@@ -21,6 +49,7 @@ void add_routes(api::Server& server, Domain& domain) {
     add_pose_routes(server, domain);
     add_mode_routes(server, domain);
     add_sim_routes(server, domain);
+    return Ok{};
 }
 
 }  // namespace armd::routes
