@@ -12,9 +12,10 @@ constexpr double kGripperUsPerRad = 1800.0 / std::numbers::pi;
 constexpr double kSettledUs = 0.5;
 
 double limited_target(const ServoBody& s) {
-    if (s.stop_side > 0) return std::min(s.commanded_us, s.stop_us);
-    if (s.stop_side < 0) return std::max(s.commanded_us, s.stop_us);
-    return s.commanded_us;
+    const double travel = std::clamp(s.commanded_us, s.end_min_us, s.end_max_us);
+    if (s.stop_side > 0) return std::min(travel, s.stop_us);
+    if (s.stop_side < 0) return std::max(travel, s.stop_us);
+    return travel;
 }
 
 }  // namespace
@@ -26,7 +27,8 @@ void ServoBody::step(double dt_s) {
     const double max_step = speed_us_per_s * dt_s;
     const double delta = std::clamp(target - position_us, -max_step, max_step);
     position_us += delta;
-    // Pressing on an obstacle counts: a stalled servo draws at least its moving current.
+    // Pressing on an obstacle or an end stop counts: a stalled servo draws at least its moving
+    // current.
     const bool stalled = std::abs(commanded_us - target) > kSettledUs;
     moving_ = std::abs(delta) > 1e-9 || stalled;
 }

@@ -17,6 +17,10 @@ struct ServoBody {
     double moving_current_a = 0.0;
     double stop_us = 0.0;         // an obstacle (a grasped object) the shaft cannot pass; 0 = none
     int stop_side = 0;            // +1: cannot go above stop_us, -1: below
+    // The joint's end stops as built, as the pulses that would hold the shaft there: it stalls
+    // at them. Wider than any pulse the board gives unless the unit says otherwise.
+    double end_min_us = 0.0;
+    double end_max_us = 1e9;
 
     // Whether it turned (or strained against a stop) in the last step: a servo tracking a slow
     // ramp draws its current in bursts, once per servo frame.

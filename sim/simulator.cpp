@@ -21,8 +21,13 @@ World make_world(arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenar
     if (!options.unit) return World(std::move(arm), std::move(sensor), std::move(scenario), options.seed);
     auto real_sensor = true_sensor(std::move(sensor), *options.unit);
     if (!real_sensor) throw std::runtime_error(real_sensor.error().message);
-    return World(true_arm(std::move(arm), *options.unit), std::move(real_sensor).value(), std::move(scenario),
-                 options.seed);
+    World world(true_arm(std::move(arm), *options.unit), std::move(real_sensor).value(), std::move(scenario),
+                options.seed);
+    for (std::size_t i = 0; i < options.unit->joints.size(); ++i) {
+        if (const auto& stops = options.unit->joints[i].stops_rad)
+            world.set_end_stops(static_cast<int>(i), (*stops)[0], (*stops)[1]);
+    }
+    return world;
 }
 
 std::unique_ptr<Board> make_board(const SimOptions& options) {

@@ -44,6 +44,16 @@ Result<ServoVariation> parse_servo(const nlohmann::json& j, const std::string& w
         if (!j.at("reversed").is_boolean()) return invalid(where + ".reversed", "must be true or false");
         v.reversed = j.at("reversed").get<bool>();
     }
+    if (j.contains("stops_deg")) {
+        const auto& stops = j.at("stops_deg");
+        const std::string field = where + ".stops_deg";
+        if (!stops.is_array() || stops.size() != 2 || !stops[0].is_number() || !stops[1].is_number())
+            return invalid(field, "must be [min, max] in degrees");
+        const double lo = stops[0].get<double>(), hi = stops[1].get<double>();
+        if (!(lo < hi)) return invalid(field, "min must be below max");
+        if (std::abs(lo) > 270 || std::abs(hi) > 270) return invalid(field, "must be within ±270");
+        v.stops_rad = std::array<double, 2>{lo * kDeg, hi * kDeg};
+    }
     return v;
 }
 
@@ -111,8 +121,11 @@ Result<Unit> load_unit(const std::filesystem::path& file) {
 
 nlohmann::json unit_json(const Unit& unit) {
     nlohmann::json joints = nlohmann::json::array();
-    for (const auto& j : unit.joints)
-        joints.push_back({{"offset_deg", j.offset_rad / kDeg}, {"scale", j.scale}, {"reversed", j.reversed}});
+    for (const auto& j : unit.joints) {
+        nlohmann::json joint = {{"offset_deg", j.offset_rad / kDeg}, {"scale", j.scale}, {"reversed", j.reversed}};
+        if (j.stops_rad) joint["stops_deg"] = {(*j.stops_rad)[0] / kDeg, (*j.stops_rad)[1] / kDeg};
+        joints.push_back(joint);
+    }
     return {{"joints", joints}, {"sensor", {{"gain", unit.sensor.gain}, {"offset_v", unit.sensor.offset_v}}}};
 }
 

@@ -18,6 +18,10 @@ struct ServoVariation {
     double offset_rad = 0.0;  // the joint stands this far off its nominal angle at neutral
     double scale = 1.0;       // its true µs per radian, over the nominal
     bool reversed = false;    // a longer pulse turns it the other way than the config says
+    // Where the joint's travel ends as built (true joint angles, min then max): a bracket or the
+    // next link meets the frame, and the servo stalls there. None: nothing stops it inside the
+    // pulses the board can give.
+    std::optional<std::array<double, 2>> stops_rad;
 };
 
 // This sensor's curve: true volts = gain × nominal volts + offset_v, at every distance.
@@ -32,10 +36,12 @@ struct Unit {
 };
 
 // Drawn from `seed` within the ranges of docs/simulator.md "Units"; never reversed (a reversed
-// servo is a build choice: give it in a unit file). The same seed gives the same unit.
+// servo is a build choice: give it in a unit file) and without end stops (no public source gives
+// their spread: give them in a unit file). The same seed gives the same unit.
 Unit unit_from_seed(unsigned seed, const sensor::IrCurve& nominal);
 
-// {"joints": [5 × {"offset_deg", "scale", "reversed"}], "sensor": {"gain", "offset_v"}}, every
+// {"joints": [5 × {"offset_deg", "scale", "reversed", "stops_deg": [min, max]}],
+//  "sensor": {"gain", "offset_v"}}, every
 // member optional but the list's length. Error codes: "unit_unreadable", "invalid_unit" (the
 // message names the field).
 Result<Unit> load_unit(const std::filesystem::path& file);

@@ -51,6 +51,15 @@ double World::jaw_width(double pulse_us) const {
     return std::max(0.0, cal.open_width_m + f * (cal.closed_width_m - cal.open_width_m));
 }
 
+void World::set_end_stops(int joint, double min_rad, double max_rad) {
+    const auto& cal = arm_.joints[static_cast<std::size_t>(joint)].calibration;
+    // The calibration without its range check: a stop may lie beyond what the board can give.
+    const auto pulse = [&cal](double q) { return cal.neutral_us + cal.direction * cal.us_per_rad * (q - cal.neutral_rad); };
+    auto& servo = servos_.servo(arm_.joints[static_cast<std::size_t>(joint)].channel);
+    servo.end_min_us = std::min(pulse(min_rad), pulse(max_rad));
+    servo.end_max_us = std::max(pulse(min_rad), pulse(max_rad));
+}
+
 double World::gripper_width_m() const { return jaw_width(servos_.servo(arm_.gripper.channel).position_us); }
 
 double World::gripper_pulse_for_width(double width_m) const {

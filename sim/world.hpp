@@ -33,6 +33,8 @@ public:
     // One conversion of the sensor as the ADC sees it now, with noise and any injected fault.
     IrOutput sample_ir();
     void set_sensor_fault(SensorFault fault) { sensor_fault_ = fault; }
+    // The joint's travel ends at these true angles (min, max): its servo stalls there.
+    void set_end_stops(int joint, double min_rad, double max_rad);
 
     double time_s() const { return time_s_; }
     const ServoBank& servos() const { return servos_; }

@@ -132,7 +132,6 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
         io_.get_executor(), *sorting_, options_.config, config_.nominal_sensor, config_.sensor_calibration,
         [this](const sensor::SensorModel& sensor) { return set_sensor(sensor); });
     domain_.sensor_calibrator = sensor_calibrator_.get();
-    domain_.board_settings = device_options(config_, options_.time_factor).settings;
     server_ = std::make_unique<api::Server>(io, server_config(options), std::move(token));
     topics_ = std::make_unique<routes::Topics>(*server_, domain_);
     metrics_ = std::make_unique<routes::MetricsFeed>(server_->metrics(), domain_);

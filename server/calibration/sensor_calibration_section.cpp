@@ -69,6 +69,23 @@ Result<SweepRecord> parse_record(const json& j, int previous, const std::string&
     return r;
 }
 
+Result<GaugeCheck> parse_check(const json& j, const std::string& path) {
+    if (!j.is_object()) return invalid(path, "must be an object");
+    GaugeCheck c;
+    auto at = time_field(j, kSection, path);
+    if (!at) return at.error();
+    c.at = *at;
+    for (auto [key, target] : {std::pair{"height_mm", &c.height_m}, std::pair{"measured_mm", &c.measured_m},
+                               std::pair{"distance_mm", &c.distance_m}}) {
+        auto value = number_field(j, key, kSection, path);
+        if (!value) return value.error();
+        *target = *value / 1000;
+    }
+    c.sweep_version = j.value("sweep_version", 0);
+    c.raised = j.value("raised", false);
+    return c;
+}
+
 }  // namespace
 
 Result<SensorCalibrationSection> parse_sensor_calibration(const json& document) {
@@ -90,6 +107,13 @@ Result<SensorCalibrationSection> parse_sensor_calibration(const json& document) 
         auto record = parse_record(history[i], section.latest_version(), "history[" + std::to_string(i) + "]");
         if (!record) return record.error();
         section.history.push_back(*record);
+    }
+    const json checks = s.value("checks", json::array());
+    if (!checks.is_array()) return invalid("checks", "must be an array");
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+        auto check = parse_check(checks[i], "checks[" + std::to_string(i) + "]");
+        if (!check) return check.error();
+        section.checks.push_back(*check);
     }
     return section;
 }
@@ -122,6 +146,16 @@ ordered_json sweep_record_json(const SweepRecord& r) {
             {"points", points}};
 }
 
+ordered_json gauge_check_json(const GaugeCheck& c) {
+    return {{"at", iso_text(c.at)},
+            {"sweep_version", c.sweep_version},
+            {"height_mm", rounded(c.height_m * 1000, 2)},
+            {"measured_mm", rounded(c.measured_m * 1000, 2)},
+            {"error_mm", rounded(c.error_m() * 1000, 2)},
+            {"distance_mm", rounded(c.distance_m * 1000, 2)},
+            {"raised", c.raised}};
+}
+
 ordered_json sensor_calibration_json(const SensorCalibrationSection& section) {
     ordered_json out = ordered_json::object();
     if (section.gain) {
@@ -131,6 +165,9 @@ ordered_json sensor_calibration_json(const SensorCalibrationSection& section) {
     ordered_json history = ordered_json::array();
     for (const auto& r : section.history) history.push_back(sweep_record_json(r));
     out["history"] = history;
+    ordered_json checks = ordered_json::array();
+    for (const auto& c : section.checks) checks.push_back(gauge_check_json(c));
+    out["checks"] = checks;
     return out;
 }
 

@@ -27,6 +27,23 @@ SensorCalibrator::SensorCalibrator(asio::any_io_executor executor, sorting::Sort
       section_(std::move(saved)),
       apply_(std::move(apply)) {}
 
+asio::awaitable<Result<GaugeCheck>> SensorCalibrator::check_gauge(double height_m) {
+    if (busy()) co_return make_error("sweep_running", "the sensor is being swept");
+    auto measured = co_await sorting_.measure_gauge();
+    if (!measured) co_return measured.error();
+    const GaugeCheck check{.at = std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now()),
+                           .sweep_version = section_.latest_version(),
+                           .height_m = height_m,
+                           .measured_m = measured->height_m,
+                           .distance_m = measured->distance_m,
+                           .raised = measured->raised};
+    SensorCalibrationSection next = section_;
+    next.checks.push_back(check);
+    if (auto saved = save_sensor_calibration(config_file_, next); !saved) co_return saved.error();
+    section_ = std::move(next);
+    co_return check;
+}
+
 Status SensorCalibrator::start() {
     if (busy()) return make_error("sweep_running", "the sensor's sweep is already running");
     if (sorting_.busy()) return make_error("job_running", "a job or a calibration is running; stop it first");

@@ -3,7 +3,8 @@
 // sorting area (sorting/sensor_sweep.hpp), each point published as it is read, then the fit
 // (sensor/curve_fit.hpp). A good fit is put in effect at once, saved with its points and
 // residuals into the config's sensor_calibration section, and the baseline is measured again
-// through the new curve, since the old one was read through the old curve.
+// through the new curve, since the old one was read through the old curve. Afterwards, a gauge
+// block of known height can be measured as a sort would, and the check kept in the section.
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/awaitable.hpp>
 #include <chrono>
@@ -44,6 +45,9 @@ public:
     // plan_sensor_sweep's (checked before anything moves).
     Status start();
     bool busy() const { return status_.state == SweepState::sweeping; }
+    // The block on the area measured and the check saved. Error codes: "sweep_running",
+    // SortingService::measure_gauge's, "config_unreadable", "config_syntax", "config_unwritable".
+    boost::asio::awaitable<Result<GaugeCheck>> check_gauge(double height_m);
     const SweepStatus& status() const { return status_; }
     const SensorCalibrationSection& section() const { return section_; }
     // The sensor section as written: the curve every fit starts from.

@@ -1,5 +1,7 @@
 #include "calibration/servo_calibrator.hpp"
 
+#include <cmath>
+
 #include "calibration/reference_poses.hpp"
 
 namespace armd::calibration {
@@ -12,17 +14,76 @@ ServoCalibrator::ServoCalibrator(device::Device& device, std::filesystem::path c
       section_(std::move(saved)),
       apply_(std::move(apply)) {}
 
-Result<ReferencePoint> ServoCalibrator::record(int joint, int reference) {
+namespace {
+
+UtcTime now() { return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now()); }
+
+}  // namespace
+
+Result<double> ServoCalibrator::held_pulse(int joint) const {
     const auto& state = device_.state();
     const auto& config = nominal_.joints[static_cast<std::size_t>(joint)];
     const auto channel = static_cast<std::size_t>(config.channel);
     if (state.link != device::LinkState::ready) return make_error("link_down", "the board is not connected");
     if (state.pulses_us[channel] == 0)
-        return make_error("servo_limp", "the " + config.name + " servo holds no position: jog it onto the pose first");
+        return make_error("servo_limp", "the " + config.name + " servo holds no position: jog it there first");
     if (state.moving[channel]) return make_error("motion_running", "the " + config.name + " is still moving");
-    const double pulse = state.pulses_us[channel];
-    recorded_[static_cast<std::size_t>(joint)][static_cast<std::size_t>(reference)] = pulse;
-    return ReferencePoint{reference_poses(joint)[static_cast<std::size_t>(reference)].angle_rad, pulse};
+    return state.pulses_us[channel];
+}
+
+Result<ReferencePoint> ServoCalibrator::record(int joint, int reference) {
+    const auto pulse = held_pulse(joint);
+    if (!pulse) return pulse.error();
+    recorded_[static_cast<std::size_t>(joint)][static_cast<std::size_t>(reference)] = *pulse;
+    return ReferencePoint{reference_poses(joint)[static_cast<std::size_t>(reference)].angle_rad, *pulse};
+}
+
+Result<EndMark> ServoCalibrator::find_end(int joint) const {
+    const auto pulse = held_pulse(joint);
+    if (!pulse) return pulse.error();
+    const arm::ArmConfig current = arm();
+    const auto& config = current.joints[static_cast<std::size_t>(joint)];
+    const auto angle = arm::angle_for_pulse(config.calibration, *pulse);
+    if (!angle) return angle.error();
+    const auto& limits = config.limits;
+    EndMark mark{.end = *angle < (limits.min_rad + limits.max_rad) / 2 ? End::min : End::max, .stop_us = *pulse};
+    const int inward = mark.end == End::min ? 1 : -1;
+    const double limit_rad = *angle + inward * kEndMarginRad;
+    const double other_rad = mark.end == End::min ? limits.max_rad : limits.min_rad;
+    if (inward * (other_rad - limit_rad) < kMinTravelRad)
+        return make_error("range_too_narrow", "backed off its stop, the " + config.name +
+                                                  " would have less than 30 degrees of travel left: is this its end?");
+    auto limit = arm::pulse_for_angle(config.calibration, limit_rad);
+    if (!limit) return limit.error();
+    // Whole microseconds, as the board holds them, rounded inwards; the joint comes to rest one
+    // more inside, so that no rounding of its angle back into a pulse can land outside.
+    const bool top = *limit < *pulse;
+    mark.limit_us = top ? std::floor(*limit) : std::ceil(*limit);
+    auto back_off = arm::angle_for_pulse(config.calibration, mark.limit_us + (top ? -1 : 1));
+    if (!back_off) return back_off.error();
+    mark.back_off_rad = *back_off;
+    return mark;
+}
+
+Result<EndRecord> ServoCalibrator::save_end(int joint, const EndMark& mark) {
+    const arm::ArmConfig before = arm();
+    const auto& config = before.joints[static_cast<std::size_t>(joint)];
+    const PulseRange old_range{config.calibration.min_us, config.calibration.max_us};
+    PulseRange range = old_range;
+    // Backed off inwards: a limit below the stop's pulse is the range's top, above it its bottom.
+    (mark.limit_us < mark.stop_us ? range.max_us : range.min_us) = mark.limit_us;
+    ServoCalibrationSection next = section_;
+    next.ranges[config.name] = range;
+    const EndRecord record{.version = next.latest_version() + 1, .at = now(), .joint = config.name,
+                           .end = mark.end, .stop_us = mark.stop_us, .before = old_range, .after = range};
+    next.end_history.push_back(record);
+    if (auto applied = apply_(calibrated_arm(nominal_, next)); !applied) return applied.error();
+    if (auto saved = save_servo_calibration(config_file_, next); !saved) {
+        (void)apply_(before);
+        return saved.error();
+    }
+    section_ = std::move(next);
+    return record;
 }
 
 void ServoCalibrator::discard(int joint) { recorded_[static_cast<std::size_t>(joint)] = {}; }
@@ -42,8 +103,7 @@ Result<CalibrationRecord> ServoCalibrator::save(int joint) {
     ServoCalibrationSection next = section_;
     next.servos[name] = mapping_of(*fitted);
     const CalibrationRecord record{.version = next.latest_version() + 1,
-                                   .at = std::chrono::time_point_cast<std::chrono::microseconds>(
-                                       std::chrono::system_clock::now()),
+                                   .at = now(),
                                    .joint = name,
                                    .references = points,
                                    .before = mapping_of(current),

@@ -16,6 +16,12 @@ void Device::stop() { core_->stop(); }
 void Device::connect(std::string url) { core_->connect(std::move(url)); }
 void Device::set_arm(arm::ArmConfig arm) { core_->set_arm(std::move(arm)); }
 void Device::set_sensor(sensor::SensorModel sensor) { core_->set_sensor(std::move(sensor)); }
+const BoardSettings& Device::settings() const { return core_->settings(); }
+
+asio::awaitable<Status> Device::save_settings() {
+    const auto core = core_;
+    co_return co_await core->save_settings();
+}
 const DeviceState& Device::state() const { return core_->state(); }
 std::chrono::steady_clock::time_point Device::last_line_written() const { return core_->last_line_written(); }
 Subscription Device::subscribe(StateObserver observer) { return core_->subscribe(std::move(observer)); }

@@ -60,8 +60,15 @@ public:
     // Ends the current link, if any, and starts one to `url`: the same Device, its subscribers
     // and its counters serve every board the operator connects to.
     void connect(std::string url);
-    // A new calibration: the joint angles the state reports are read through it from now on.
+    // A new calibration: the joint angles the state reports are read through it from now on,
+    // and every move is checked against its pulse ranges, which the next handshake or
+    // save_settings() writes into the board's EEPROM.
     void set_arm(arm::ArmConfig arm);
+    // What the board is made to hold.
+    const BoardSettings& settings() const;
+    // The saved settings the board holds otherwise, written; the rest spared their EEPROM
+    // cycles. Error codes: errors::link_down, the board's.
+    boost::asio::awaitable<Status> save_settings();
     // This sensor's curve: the distance of every IR sample from now on is read through it.
     void set_sensor(sensor::SensorModel sensor);
 

@@ -42,6 +42,8 @@ public:
     void connect(std::string url);
     void set_arm(arm::ArmConfig arm);
     void set_sensor(sensor::SensorModel sensor) { sensor_ = std::move(sensor); }
+    const BoardSettings& settings() const { return options_.settings; }
+    boost::asio::awaitable<Status> save_settings();
 
     const DeviceState& state() const { return state_; }
     Clock::time_point last_line_written() const { return last_line_written_; }
@@ -93,6 +95,7 @@ private:
     boost::asio::awaitable<std::optional<Result<BannerLine>>> ask_banner(
         std::shared_ptr<Session> session, std::shared_ptr<Pending<Result<BannerLine>>> waiter);
     boost::asio::awaitable<Status> configure();
+    boost::asio::awaitable<Status> write_saved_settings(bool during_handshake);
 
     // Bytes and lines (device_io.cpp).
     void start_read(const std::shared_ptr<Session>& session);

@@ -88,21 +88,31 @@ asio::awaitable<Status> DeviceCore::handshake(bool expect_banner) {
     co_return configured;
 }
 
+// Saved settings live in EEPROM: write only what differs, to spare its write cycles.
+asio::awaitable<Status> DeviceCore::write_saved_settings(bool during_handshake) {
+    auto current = co_await command("$$", during_handshake);
+    if (!current) co_return current.error();
+    const auto board = parse_settings(current->output);
+    for (const auto& line : options_.settings.saved_lines()) {
+        const auto eq = line.find('=');
+        const auto it = board.find(line.substr(0, eq));
+        if (it != board.end() && it->second == line.substr(eq + 1)) continue;
+        if (auto r = co_await command(line, during_handshake); !r) co_return r.error();
+    }
+    co_return Ok{};
+}
+
+asio::awaitable<Status> DeviceCore::save_settings() {
+    const auto self = shared_from_this();
+    co_return co_await write_saved_settings(false);
+}
+
 asio::awaitable<Status> DeviceCore::configure() {
     const auto session = session_;
     if (!session) co_return make_error(errors::link_down, "no session");
     const auto banners = session->banners;
     if (auto r = co_await command("$K=1", true); !r) co_return r.error();
-    auto current = co_await command("$$", true);
-    if (!current) co_return current.error();
-    const auto board = parse_settings(current->output);
-    // Saved settings live in EEPROM: write only what differs, to spare its write cycles.
-    for (const auto& line : options_.settings.saved_lines()) {
-        const auto eq = line.find('=');
-        const auto it = board.find(line.substr(0, eq));
-        if (it != board.end() && it->second == line.substr(eq + 1)) continue;
-        if (auto r = co_await command(line, true); !r) co_return r.error();
-    }
+    if (auto saved = co_await write_saved_settings(true); !saved) co_return saved;
     for (const auto& line : {"$R=" + std::to_string(options_.settings.report_ms), std::string("$P=1")}) {
         if (auto r = co_await command(line, true); !r) co_return r.error();
     }

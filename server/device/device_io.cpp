@@ -147,6 +147,7 @@ void DeviceCore::on_alarm(const AlarmLine& alarm) {
 }
 
 void DeviceCore::set_arm(arm::ArmConfig arm) {
+    options_.settings.limits = board_settings_from_arm(arm).limits;
     arm_ = std::move(arm);
     update_joint_angles();
     changed(EventKind::status);

@@ -98,9 +98,15 @@ CalibrationState calibration_state(const calibration::ServoCalibrationSection& s
                                    const calibration::SensorCalibrationSection& sensor) {
     CalibrationState state;
     state.version = servos.latest_version();
-    if (!servos.history.empty()) state.saved_at = iso_text(servos.history.back().at);
+    // The latest of either history: a fit's or an end's.
+    const auto fitted = servos.history.empty() ? 0 : servos.history.back().version;
+    if (!servos.end_history.empty() && servos.end_history.back().version > fitted)
+        state.saved_at = iso_text(servos.end_history.back().at);
+    else if (!servos.history.empty())
+        state.saved_at = iso_text(servos.history.back().at);
     for (const auto name : arm::kJointNames) {
         if (!servos.servos.contains(std::string(name))) state.unmeasured.emplace_back(name);
+        if (servos.ranges.contains(std::string(name))) state.stopped.emplace_back(name);
     }
     state.sensor_version = sensor.latest_version();
     if (!sensor.history.empty()) state.sensor_saved_at = iso_text(sensor.history.back().at);
@@ -117,7 +123,10 @@ Check check_calibration(const CalibrationState& state) {
                                                                     std::to_string(state.sensor_version) + ", " +
                                                                     state.sensor_saved_at + ")"
                                                               : "the IR sensor on the datasheet's typical curve";
-    const std::string found = servos_found + "; " + sensor_found;
+    std::string stopped;
+    for (const auto& joint : state.stopped) stopped += (stopped.empty() ? "" : ", ") + joint;
+    const std::string stops_found = stopped.empty() ? "" : "; end stops marked on " + stopped;
+    const std::string found = servos_found + stops_found + "; " + sensor_found;
     if (!servos.empty())
         return fail("calibration", found, "calibrate them in the page's Calibrate the servos panel, then sweep "
                                           "the sensor (docs/commissioning.md)");

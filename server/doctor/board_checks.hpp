@@ -32,6 +32,7 @@ struct Expectations {
 // checked is that every joint was measured on this arm and its sensor swept.
 struct CalibrationState {
     std::vector<std::string> unmeasured;  // joints still on the config's nominal figures
+    std::vector<std::string> stopped;     // joints whose end stops are marked: not required
     int version = 0;                      // of the latest servo calibration saved, 0 for none
     std::string saved_at;                 // when, ISO 8601
     int sensor_version = 0;               // of the latest sweep saved, 0 for none

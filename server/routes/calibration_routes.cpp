@@ -1,7 +1,8 @@
 // The servos' guided calibration: GET /api/calibration/servos (the reference poses, what is
 // recorded, the calibration in effect and its history); POST .../{joint}/references/{n} records
 // the pulse the board holds as reference n; DELETE .../{joint}/references forgets them;
-// POST .../{joint} fits, applies and saves.
+// POST .../{joint} fits, applies and saves; POST .../{joint}/ends marks the end stop the joint
+// stands on, backs it off and saves the range into the config and the board's EEPROM.
 #include <cmath>
 
 #include "api/schema.hpp"
@@ -57,6 +58,8 @@ json joint_json(const Domain& d, int joint) {
                               {"recorded_us", recorded[i] ? json(*recorded[i]) : json(nullptr)}});
     }
     const auto& c = config.calibration;
+    const auto& ranges = d.calibrator->section().ranges;
+    const auto range = ranges.find(config.name);
     return {{"name", config.name},
             {"channel", config.channel},
             {"references", references},
@@ -64,6 +67,7 @@ json joint_json(const Domain& d, int joint) {
                              {"us_per_deg", c.us_per_rad * kDeg}, {"direction", c.direction},
                              {"min_us", c.min_us}, {"max_us", c.max_us}}},
             {"measured", d.calibrator->section().servos.contains(config.name)},
+            {"range", range == ranges.end() ? json(nullptr) : json(calibration::range_json(range->second))},
             {"reach_deg", reach_deg(config)}};
 }
 
@@ -72,7 +76,10 @@ json calibration_json(const Domain& d) {
     for (int i = 0; i < arm::kJointCount; ++i) joints.push_back(joint_json(d, i));
     json history = json::array();
     for (const auto& record : d.calibrator->section().history) history.push_back(json(calibration::record_json(record)));
-    return {{"version", d.calibrator->section().latest_version()}, {"joints", joints}, {"history", history}};
+    json ends = json::array();
+    for (const auto& record : d.calibrator->section().end_history) ends.push_back(json(calibration::end_record_json(record)));
+    return {{"version", d.calibrator->section().latest_version()}, {"joints", joints}, {"history", history},
+            {"end_history", ends}};
 }
 
 api::Response record(Domain& d, api::RequestContext& ctx) {
@@ -98,6 +105,46 @@ api::Response save(Domain& d, api::RequestContext& ctx) {
     if (!saved) return domain_error(saved.error());
     log::info("calibration.saved", {{"joint", saved->joint}, {"version", static_cast<long long>(saved->version)}});
     return api::json_response({{"record", json(calibration::record_json(*saved))}, {"joint", joint_json(d, *joint)}});
+}
+
+// The joint backed off its stop before the new range is in effect: the pulse it holds at the stop
+// lies outside that range, where its angle could not be read.
+boost::asio::awaitable<api::Response> mark_end(Domain& d, api::RequestContext& ctx) {
+    const auto joint = joint_param(ctx);
+    if (!joint) co_return domain_error(joint.error());
+    if (d.firmware->busy()) co_return domain_error(make_error("flash_running", "the board is being flashed"));
+    const auto mark = d.calibrator->find_end(*joint);
+    if (!mark) co_return domain_error(mark.error());
+    auto target = d.motion_exec->current();
+    if (!target) co_return domain_error(target.error());
+    target->q[*joint] = mark->back_off_rad;
+    if (auto backed_off = co_await d.motion_exec->move_to(*target); !backed_off) co_return domain_error(backed_off.error());
+    const auto saved = d.calibrator->save_end(*joint, *mark);
+    if (!saved) co_return domain_error(saved.error());
+    log::info("calibration.end_saved", {{"joint", saved->joint}, {"end", calibration::end_name(saved->end)},
+                                        {"limit_us", mark->limit_us}, {"version", static_cast<long long>(saved->version)}});
+    // Saved in the config, the range reaches the board at its next handshake if not now.
+    const auto written = co_await d.device->save_settings();
+    if (!written) log::warn("calibration.eeprom_unwritten", {{"error", written.error().message}});
+    co_return api::json_response({{"record", json(calibration::end_record_json(*saved))},
+                                  {"joint", joint_json(d, *joint)},
+                                  {"eeprom", written ? json("written") : json(written.error().message)}});
+}
+
+json range_schema() {
+    using namespace api::schema;
+    return object({{"min_us", number("us")}, {"max_us", number("us")}});
+}
+
+json end_record_schema() {
+    using namespace api::schema;
+    return object({{"version", integer()},
+                   {"at", string()},
+                   {"joint", string()},
+                   {"end", text({"min", "max"})},
+                   {"stop_us", with_description(number("us"), "the pulse the board held at the stop")},
+                   {"before", range_schema()},
+                   {"after", range_schema()}});
 }
 
 json mapping_schema() {
@@ -128,6 +175,7 @@ json joint_schema() {
                                            {"us_per_deg", number("us/deg")}, {"direction", integer()},
                                            {"min_us", number("us")}, {"max_us", number("us")}})},
                    {"measured", with_description(boolean(), "calibrated on this arm, not the config's nominal")},
+                   {"range", with_description(nullable(range_schema()), "the pulse range its end stops leave; null: the config's")},
                    {"reach_deg", with_description(array(number("deg"), 2), "the limits the servo's pulse range can drive")}});
 }
 
@@ -140,7 +188,10 @@ void add_calibration_routes(api::Server& server, Domain& d) {
     r.add("GET", "/api/calibration/servos",
           {.summary = "The servos' reference poses, what is recorded, the calibration in effect and its history",
            .access = api::Access::public_read,
-           .response_schema = object({{"version", integer()}, {"joints", array(joint_schema())}, {"history", array(record_schema())}})},
+           .response_schema = object({{"version", integer()},
+                                      {"joints", array(joint_schema())},
+                                      {"history", array(record_schema())},
+                                      {"end_history", array(end_record_schema())}})},
           api::SyncHandler([&d](api::RequestContext&) { return api::json_response(calibration_json(d)); }));
     r.add("POST", "/api/calibration/servos/{joint}/references/{reference}",
           {.summary = "Record the pulse the joint holds as reference 1 or 2: the real arm matches that reference pose",
@@ -160,6 +211,18 @@ void add_calibration_routes(api::Server& server, Domain& d) {
                       {422, {"references_missing", "references_too_close", "implausible_fit", "invalid_settings"}},
                       {500, {"config_unwritable", "config_unreadable", "config_syntax"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return save(d, ctx); }));
+    r.add("POST", "/api/calibration/servos/{joint}/ends",
+          {.summary = "Mark the end stop the joint stands on: back it off a margin, put the range in effect, save it "
+                      "into the config and the board's EEPROM limits",
+           .access = api::Access::control,
+           .response_schema = object({{"record", end_record_schema()},
+                                      {"joint", joint_schema()},
+                                      {"eeprom", with_description(string(), "\"written\", or why not (then at the next connect)")}}),
+           .errors = with(motion_errors(), {unknown_joint,
+                                            {409, {"flash_running"}},
+                                            {422, {"servo_limp", "range_too_narrow"}},
+                                            {500, {"config_unwritable", "config_unreadable", "config_syntax"}}})},
+          api::Handler([&d](api::RequestContext& ctx) { return mark_end(d, ctx); }));
 }
 
 }  // namespace armd::routes

@@ -37,7 +37,6 @@ struct Domain {
     flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
     calibration::ServoCalibrator* calibrator = nullptr;  // the servos' guided calibration
     calibration::SensorCalibrator* sensor_calibrator = nullptr;  // the IR sensor's sweep
-    device::BoardSettings board_settings;            // what the config says the board holds
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.
     nlohmann::json layout = nlohmann::json::object();

@@ -257,6 +257,15 @@ void add_sensor_calibration(api::Router& r) {
                                                   {"fitted", with_description(boolean(), "on the far branch, in the fit")},
                                                   {"residual_v", number("V")},
                                                   {"error_mm", nullable(number("mm"))}}))}}));
+    r.add_schema("GaugeCheck",
+                 object({{"at", string()},
+                         {"sweep_version", with_description(integer(), "the sweep in effect; 0: the typical curve")},
+                         {"height_mm", number("mm")},
+                         {"measured_mm", number("mm")},
+                         {"error_mm", number("mm")},
+                         {"distance_mm", with_description(number("mm"), "from the measure pose")},
+                         {"raised", with_description(boolean(), "re-measured from higher up (near-branch reading)")},
+                         {"within_tolerance", with_description(boolean(), "the error within 2 mm")}}));
     r.add_schema("SensorSweep",
                  object({{"state", text({"idle", "sweeping", "succeeded", "failed"})},
                          {"points", with_description(array(point), "read so far, nearest first")},

@@ -42,7 +42,7 @@ api::Response flash(Domain& d, api::RequestContext& ctx) {
 boost::asio::awaitable<api::Response> doctor(Domain& d) {
     if (d.firmware->busy()) co_return domain_error(make_error("flash_running", "the board is being flashed"));
     doctor::Expectations expected;
-    expected.settings = d.board_settings;
+    expected.settings = d.device->settings();
     if (const auto& shipped = d.firmware->shipped(); shipped) expected.firmware_version = shipped->version;
     json checks = json::array();
     bool all_ok = true;

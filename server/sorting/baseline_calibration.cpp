@@ -21,4 +21,16 @@ boost::asio::awaitable<Result<double>> measure_baseline(SortContext context) {
     co_return baseline;
 }
 
+boost::asio::awaitable<Result<ObjectReading>> measure_gauge(SortContext context) {
+    SortCycle cycle(context);
+    if (auto at = co_await cycle.go_to_measure_pose(); !at) co_return at.error();
+    auto look = co_await cycle.look();
+    if (!look) co_return look.error();
+    if (!look->object)
+        co_return make_error("gauge_not_seen", "the area reads empty: place the gauge block under the sensor, on the "
+                                               "middle of the sorting area");
+    if (!look->object->flagged.empty()) co_return make_error("gauge_untrusted", look->object->flagged);
+    co_return *look->object;
+}
+
 }  // namespace armd::sorting

@@ -221,6 +221,16 @@ awaitable<Result<double>> SortingService::calibrate_baseline() {
     co_return *baseline;
 }
 
+awaitable<Result<ObjectReading>> SortingService::measure_gauge() {
+    if (busy()) co_return make_error("job_running", "a gauge cannot be measured while a job or a calibration runs");
+    auto claim = motion_.claim_for_job();
+    if (!claim) co_return claim.error();
+    calibrating_ = true;
+    auto measured = co_await sorting::measure_gauge(SortContext{device_, motion_, **claim, model_, sensor_, config_});
+    calibrating_ = false;
+    co_return measured;
+}
+
 nlohmann::ordered_json SortingService::poses_json() const {
     auto poses = poses_to_json(config_.poses);
     for (const std::string_view name : kPoseNames) {

@@ -20,6 +20,7 @@
 #include "sorting/job_runner.hpp"
 #include "sorting/motion_executor.hpp"
 #include "sorting/sensor_sweep.hpp"
+#include "sorting/sort_cycle.hpp"
 #include "sorting/sorting_config.hpp"
 #include "store/store.hpp"
 
@@ -69,6 +70,9 @@ public:
     Result<TaughtPose> teach_pose(std::string_view name);
     // Measures the empty area from the measure pose and saves it as the baseline (metres).
     boost::asio::awaitable<Result<double>> calibrate_baseline();
+    // A gauge block on the area measured as a sort would measure it, under a claim like the
+    // baseline's. Error codes: "job_running", "motion_running", measure_gauge's.
+    boost::asio::awaitable<Result<ObjectReading>> measure_gauge();
 
     // A new calibration of the arm, in effect for every later move, pose and measurement, as it
     // would be after a restart. Error codes: "job_running", "motion_running" (409),

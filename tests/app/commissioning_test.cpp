@@ -83,6 +83,23 @@ void teach_buckets(ServeProcess& server, const std::string& lease) {
 
 class Commissioning : public ::testing::TestWithParam<unsigned> {};
 
+// The optional check with a gauge block: the scenario's first object, a 12 mm cylinder, once the
+// feeder has stood it on the area, measured as a sort would before the job sorts it.
+void check_gauge(ServeProcess& server, const std::string& lease, const std::string& label) {
+    ASSERT_TRUE(eventually([&] {
+        const auto objects = server.get("/api/sim").json()["objects"];
+        return !objects.empty() && objects[0]["place"] == "sorting_area";
+    }));
+    const auto checked = server.post("/api/calibration/sensor/check", {{"height_mm", 12}}, lease);
+    ASSERT_EQ(checked.status, 200) << checked.body;
+    const auto check = checked.json();
+    std::cout << label << ": a 12 mm gauge reads " << check["measured_mm"] << " mm\n";
+    EXPECT_LT(std::abs(check["error_mm"].get<double>()), 2.0) << check.dump();
+    EXPECT_TRUE(check["within_tolerance"].get<bool>());
+    EXPECT_EQ(check["sweep_version"], 1);
+    EXPECT_EQ(server.get("/api/calibration/sensor").json()["checks"].size(), 1u);
+}
+
 TEST_P(Commissioning, AfterTheServosAndTheSensorAreCalibratedEveryObjectIsSortedAndMeasuredRight) {
     const std::string label = "unit " + std::to_string(GetParam());
     const std::vector<std::string> unit = {"--unit-seed", std::to_string(GetParam())};
@@ -94,6 +111,8 @@ TEST_P(Commissioning, AfterTheServosAndTheSensorAreCalibratedEveryObjectIsSorted
     for (int joint = 0; joint < 5; ++joint) op.calibrate(joint);
     sweep_sensor(server, lease, label);
     if (HasFatalFailure()) return;
+    // No block on the area yet: nothing to check, and nothing kept.
+    EXPECT_EQ(server.post("/api/calibration/sensor/check", {{"height_mm", 12}}, lease).code(), "gauge_not_seen");
     server.keep_dir();
     const auto dir = server.dir();
     ASSERT_EQ(server.terminate(), 0);
@@ -105,6 +124,7 @@ TEST_P(Commissioning, AfterTheServosAndTheSensorAreCalibratedEveryObjectIsSorted
     const std::string lease_again = sorting.take_lease();
     teach_buckets(sorting, lease_again);
     if (HasFatalFailure()) return;
+    check_gauge(sorting, lease_again, label);
     const auto started = sorting.post("/api/jobs", {{"mode", 2}, {"count", kObjects}}, lease_again);
     ASSERT_EQ(started.status, 201) << started.body;
     const auto id = started.json()["id"].get<std::int64_t>();
@@ -134,6 +154,10 @@ TEST_F(SensorSweepRefusals, ASweepNeedsTheLeaseAndOneAtATime) {
     EXPECT_EQ(second.status, 409) << second.body;
     EXPECT_EQ(second.code(), "sweep_running");
     EXPECT_EQ(post("/api/jobs", {{"mode", 1}}).code(), "job_running");
+    EXPECT_EQ(post("/api/calibration/sensor/check", {{"height_mm", 20}}).code(), "sweep_running");
+    const auto tall = post("/api/calibration/sensor/check", {{"height_mm", 400}});
+    EXPECT_EQ(tall.status, 400) << tall.body;
+    EXPECT_NE(tall.body.find("height_mm"), std::string::npos) << tall.body;
     // The e-stop ends the sweep where it stands; nothing is saved.
     ASSERT_EQ(post("/api/estop").status, 200);
     const json sweep = sweep_when_done(server());

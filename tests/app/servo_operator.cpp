@@ -96,4 +96,46 @@ void Operator::calibrate(int joint) {
     EXPECT_TRUE(saved.json()["joint"]["measured"].get<bool>());
 }
 
+void Operator::wait_still(int joint) {
+    const auto channel = server_.get("/api/calibration/servos").json()["joints"][static_cast<std::size_t>(joint)]["channel"];
+    double last_position = -1;
+    std::string last;
+    EXPECT_TRUE(eventually([&] {
+        const double held = server_.get("/api/status").json()["joints"][static_cast<std::size_t>(joint)]["pulse_us"].get<double>();
+        const auto servos = server_.get("/api/sim").json()["servos"];
+        for (const auto& servo : servos) {
+            if (servo["channel"] != channel) continue;
+            const double position = servo["position_us"].get<double>();
+            const bool still = std::abs(position - last_position) < 0.01;
+            last_position = position;
+            last = servo.dump() + ", armd holds " + std::to_string(held);
+            return still && std::abs(servo["commanded_us"].get<double>() - held) < 1.0;
+        }
+        return false;
+    })) << last;
+}
+
+std::optional<double> Operator::jog_onto_end(int joint, int direction, const std::vector<double>& pose) {
+    move_to(pose);
+    double step = 5;
+    for (int jogs = 0; jogs < 100; ++jogs) {
+        const double seen = true_deg(joint);
+        const auto jog = post("/api/jog", {{"joint", kJoints[joint]}, {"step_deg", direction * step}});
+        if (jog.code() == "joint_limit") return std::nullopt;
+        EXPECT_EQ(jog.status, 200) << jog.body;
+        if (jog.status != 200) return std::nullopt;
+        wait_still(joint);
+        const double moved = std::abs(true_deg(joint) - seen);
+        if (moved > 0.8 * step) continue;
+        if (step == 1) return true_deg(joint);
+        // Up to a coarse jog past the stop: back clear of it, then nudge.
+        const auto back = post("/api/jog", {{"joint", kJoints[joint]}, {"step_deg", -direction * (step - moved + 1)}});
+        EXPECT_EQ(back.status, 200) << back.body;
+        wait_still(joint);
+        step = 1;
+    }
+    ADD_FAILURE() << kJoints[joint] << " never reached an end";
+    return std::nullopt;
+}
+
 }  // namespace armd::app::test

@@ -2,6 +2,7 @@
 // The operator of the servos' guided calibration, as a test drives it: jogs through the API until
 // the simulated arm matches each reference pose, reading the simulator's true angles as the
 // operator's eye (a protractor on the real arm), then records and saves.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ public:
     void match_reference(int joint, const nlohmann::json& reference);
     // Both references of the joint matched and recorded, then the fit saved.
     void calibrate(int joint);
+    // From `pose`, jogged towards the joint's `direction` end until the eye sees it stop
+    // following: 5° jogs, then, once one falls short, back clear and 1° nudges onto the stop.
+    // Returns the true angle it stopped at; nullopt if armd's limit came first.
+    std::optional<double> jog_onto_end(int joint, int direction, const std::vector<double>& pose);
+    // The servo is still: its shaft no longer turns and it holds armd's pulse, on a stop or not.
+    void wait_still(int joint);
 
 private:
     ServeProcess& server_;

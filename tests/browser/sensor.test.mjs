@@ -63,3 +63,32 @@ test('the Sensor panel sweeps the sensor, draws each point as it comes and the f
   assert.deepEqual(visitor.problems, []);
   await visitor.context.close();
 });
+
+// The optional check: a 40 mm gauge block stood on the area (the scenario's only object, after
+// the area has been empty for 3 s), measured from the panel as a sort would measure it.
+test('the Sensor panel measures a gauge block and says how far off it reads', async () => {
+  const gauged = await startArmd({ args: ['--scenario', repoPath('config/scenarios/gauge-block.json')] });
+  try {
+    const visitor = await openPage(browser, gauged);
+    const { page } = visitor;
+    await until('the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok', 60000);
+    await page.locator('#lease-take').click();
+    await page.locator('#lease-badge', { hasText: 'you have control' }).waitFor();
+    await until('the block on the area', async () =>
+      (await api(gauged, 'GET', '/api/sim')).json.objects.some((object) => object.place === 'sorting_area'), 30000);
+    await page.locator('#gauge-height').fill('40');
+    await page.locator('#gauge-check').click();
+    await page.locator('#gauge-result', { hasText: /^40\.0 mm block measured \d+\.\d mm \([+−]\d\.\d mm\): within 2 mm$/ })
+      .waitFor({ timeout: 60000 });
+    await screenshot(page, 'sensor-gauge');
+    const { checks } = (await api(gauged, 'GET', '/api/calibration/sensor')).json;
+    assert.equal(checks.length, 1);
+    assert.equal(checks[0].height_mm, 40);
+    assert.ok(Math.abs(checks[0].error_mm) < 2, `the block reads ${checks[0].measured_mm} mm`);
+    assert.equal(await pageContractViolations(page), 0);
+    assert.deepEqual(visitor.problems, []);
+    await visitor.context.close();
+  } finally {
+    await stopArmd(gauged);
+  }
+});

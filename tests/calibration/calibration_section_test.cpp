@@ -70,6 +70,57 @@ TEST(CalibrationSection, BadSectionsNameTheirField) {
     EXPECT_NE(refused(twice).find("history[1].version"), std::string::npos);
 }
 
+// The elbow (nominal -165..0 deg, 1500 us at -90, 10 us/deg) stopped at -148 and backed off to
+// -145: 2050 us after its fit below; its top left as the config has it.
+ServoCalibrationSection elbow_stopped() {
+    ServoCalibrationSection s = one_shoulder();
+    s.servos["elbow"] = {1520, 10 / kDeg, 1};
+    s.ranges["elbow"] = {970, 2400};
+    s.end_history.push_back({.version = 2,
+                             .at = parse_iso("2026-12-17T19:10:00.000Z").value(),
+                             .joint = "elbow",
+                             .end = End::min,
+                             .stop_us = 940,
+                             .before = {750, 2400},
+                             .after = {970, 2400}});
+    return s;
+}
+
+TEST(CalibrationSection, AJointsRangeNarrowsItsPulsesAndItsLimitsThroughItsFit) {
+    const json document = {{"servo_calibration", json(servo_calibration_json(elbow_stopped()))}};
+    const auto section = parse_servo_calibration(document, shipped());
+    ASSERT_TRUE(section.ok()) << section.error().message;
+    EXPECT_EQ(section->latest_version(), 2);
+    ASSERT_EQ(section->end_history.size(), 1u);
+    EXPECT_EQ(section->end_history[0].end, End::min);
+    EXPECT_DOUBLE_EQ(section->end_history[0].stop_us, 940);
+    const auto arm = calibrated_arm(shipped(), *section);
+    const auto& elbow = arm.joints[2];
+    EXPECT_DOUBLE_EQ(elbow.calibration.min_us, 970);
+    EXPECT_DOUBLE_EQ(elbow.calibration.max_us, 2400);
+    // 970 us through the fit: -90 + (970 - 1520) / 10 = -145 deg; 2400 us would be -2, inside 0.
+    EXPECT_NEAR(elbow.limits.min_rad / kDeg, -145, 1e-9);
+    EXPECT_NEAR(elbow.limits.max_rad / kDeg, -2, 1e-9);
+    EXPECT_DOUBLE_EQ(arm.joints[1].limits.min_rad, shipped().joints[1].limits.min_rad) << "only the elbow's";
+}
+
+TEST(CalibrationSection, ARangeOutsideTheConfigsOrUpsideDownIsRefused) {
+    const auto refused = [](json ranges) {
+        json section = servo_calibration_json(ServoCalibrationSection{});
+        section["ranges"] = std::move(ranges);
+        const auto parsed = parse_servo_calibration(json{{"servo_calibration", section}}, shipped());
+        return parsed.ok() ? std::string() : parsed.error().message;
+    };
+    EXPECT_NE(refused({{"elbow", {{"min_us", 550}, {"max_us", 2400}}}}).find("ranges.elbow.min_us"), std::string::npos);
+    EXPECT_NE(refused({{"elbow", {{"min_us", 2000}, {"max_us", 1000}}}}).find("ranges.elbow.min_us"), std::string::npos);
+    EXPECT_NE(refused({{"knee", {{"min_us", 900}, {"max_us", 2000}}}}).find("ranges.knee"), std::string::npos);
+    json bad_end = servo_calibration_json(elbow_stopped());
+    bad_end["end_history"][0]["end"] = "top";
+    const auto parsed = parse_servo_calibration(json{{"servo_calibration", bad_end}}, shipped());
+    ASSERT_FALSE(parsed.ok());
+    EXPECT_NE(parsed.error().message.find("end_history[0].end"), std::string::npos);
+}
+
 TEST(CalibrationSection, SavingReplacesTheSectionAndLeavesEveryOtherByte) {
     const auto file = std::filesystem::temp_directory_path() / ("armd-cal-" + std::to_string(::getpid()) + ".json");
     const std::string original = read_text(ARMD_CONFIG_DIR "/al5d.json").value();

@@ -66,6 +66,24 @@ TEST(SensorCalibrationSection, BadSectionsNameTheirField) {
     EXPECT_FALSE(calibrated_sensor(sensor::SensorModel{}, *section));
 }
 
+TEST(SensorCalibrationSection, GaugeChecksAreKeptWithTheirError) {
+    SensorCalibrationSection s = one_sweep();
+    s.checks.push_back({.at = parse_iso("2026-12-17T22:00:00.000Z").value(), .sweep_version = 1, .height_m = 0.040,
+                        .measured_m = 0.0404, .distance_m = 0.0976, .raised = false});
+    const json written = sensor_calibration_json(s);
+    EXPECT_DOUBLE_EQ(written["checks"][0]["error_mm"].get<double>(), 0.4);
+    const auto read = parse_sensor_calibration(json{{"sensor_calibration", written}});
+    ASSERT_TRUE(read) << read.error().message;
+    ASSERT_EQ(read->checks.size(), 1u);
+    EXPECT_NEAR(read->checks[0].error_m(), 0.0004, 1e-9);
+    EXPECT_EQ(read->checks[0].sweep_version, 1);
+    json bad = written;
+    bad["checks"][0].erase("measured_mm");
+    const auto refused = parse_sensor_calibration(json{{"sensor_calibration", bad}});
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("checks[0].measured_mm"), std::string::npos) << refused.error().message;
+}
+
 TEST(SensorCalibrationSection, SavingReplacesTheSectionAndLeavesEveryOtherByte) {
     const auto file = std::filesystem::temp_directory_path() / ("armd-sensor-section-" + std::to_string(::getpid()) + ".json");
     const std::string before = "{\n  \"arm\": {\"name\": \"x\"},\n  \"sensor\": {\"model\": \"GP2Y0A21YK0F\"}\n}\n";

@@ -124,6 +124,14 @@ TEST(CalibrationCheck, EveryJointMeasuredAndTheSensorSweptPassesAndWhatIsMissing
     EXPECT_TRUE(full.ok) << full.found;
     EXPECT_EQ(full.found, "every servo measured on this arm (version 7, 2026-12-17T19:02:11.000Z); the IR sensor "
                           "swept (version 2, 2026-12-17T20:02:11.000Z)");
+    // End stops are reported, not required; the latest record dates the servos' calibration.
+    section.ranges["elbow"] = {900, 2400};
+    section.end_history.push_back({.version = 8, .at = parse_iso("2026-12-17T21:00:00Z").value(), .joint = "elbow",
+                                   .end = calibration::End::min, .stop_us = 870, .before = {750, 2400}, .after = {900, 2400}});
+    const auto stopped = check_calibration(calibration_state(section, sensor));
+    EXPECT_TRUE(stopped.ok) << stopped.found;
+    EXPECT_EQ(stopped.found, "every servo measured on this arm (version 8, 2026-12-17T21:00:00.000Z); end stops marked "
+                             "on elbow; the IR sensor swept (version 2, 2026-12-17T20:02:11.000Z)");
 }
 
 }  // namespace

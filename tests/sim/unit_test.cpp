@@ -49,6 +49,16 @@ TEST(Unit, AFileNamesTheFieldItRefuses) {
     EXPECT_NE(refused(R"({"joints": [{}, {}, {"offset_deg": "3"}, {}, {}]})").find("unit.joints[2].offset_deg"),
               std::string::npos);
     EXPECT_NE(refused(R"({"sensor": {"gain": 0}})").find("unit.sensor.gain"), std::string::npos);
+    EXPECT_NE(refused(R"({"joints": [{}, {}, {"stops_deg": [10, -10]}, {}, {}]})").find("unit.joints[2].stops_deg"),
+              std::string::npos);
+    EXPECT_NE(refused(R"({"joints": [{}, {}, {"stops_deg": [10]}, {}, {}]})").find("unit.joints[2].stops_deg"),
+              std::string::npos);
+    const auto stopped = parse_unit(nlohmann::json::parse(R"({"joints": [{}, {}, {"stops_deg": [-150, -5]}, {}, {}]})"));
+    ASSERT_TRUE(stopped.ok()) << stopped.error().message;
+    ASSERT_TRUE(stopped->joints[2].stops_rad.has_value());
+    EXPECT_NEAR((*stopped->joints[2].stops_rad)[0], -150 * kDeg, 1e-12);
+    EXPECT_EQ(unit_json(*stopped)["joints"][2]["stops_deg"], nlohmann::json({-150.0, -5.0}));
+    EXPECT_FALSE(unit_json(*stopped)["joints"][1].contains("stops_deg"));
     const auto unit = parse_unit(nlohmann::json::parse(
         R"({"joints": [{}, {"offset_deg": 3, "scale": 1.02}, {}, {}, {"reversed": true}], "sensor": {"offset_v": -0.1}})"));
     ASSERT_TRUE(unit.ok()) << unit.error().message;

@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include "common/units.hpp"
 #include "sim_fixture.hpp"
 
 namespace armd::sim {
@@ -33,6 +34,24 @@ TEST(World, MovingServosDrawTheirCurrentAndThePeakIsKept) {
     for (int i = 0; i < 300; ++i) world.step(0.01);
     EXPECT_DOUBLE_EQ(world.current_a(), 0.0);
     EXPECT_NEAR(world.peak_current_a(), 1.010, 1e-9);
+}
+
+TEST(World, AJointStallsAtItsEndStopAndStrainsThere) {
+    World world(shipped_arm(), shipped_sensor(), scenario("empty-area"));
+    // The shoulder's bracket meets the base at 20 degrees: pulse 1500 + (90 - 20) * 10 = 2200.
+    world.set_end_stops(kShoulder, 20 * kDeg, 175 * kDeg);
+    world.command_pulse(kShoulder, 1500);
+    world.step(0.001);
+    world.command_pulse(kShoulder, 2300);
+    for (int i = 0; i < 300; ++i) world.step(0.001);
+    EXPECT_DOUBLE_EQ(world.servos().servo(kShoulder).position_us, 2200);
+    EXPECT_NEAR(world.servos().joint_angles(world.arm())[kShoulder], 20 * kDeg, 1e-9);
+    EXPECT_NEAR(world.current_a(), 0.830, 1e-9);  // a stalled servo keeps drawing
+    // Back inside its travel it follows again, and is still once there.
+    world.command_pulse(kShoulder, 2100);
+    for (int i = 0; i < 100; ++i) world.step(0.001);
+    EXPECT_DOUBLE_EQ(world.servos().servo(kShoulder).position_us, 2100);
+    EXPECT_DOUBLE_EQ(world.current_a(), 0.0);
 }
 
 TEST(World, LimpServoStaysWhereItIs) {

@@ -1,12 +1,13 @@
 // Calibrating the servos, joint by joint: the reference pose drawn as a ghost in the 3D view, a
 // button that moves the arm to it through the present calibration, the operator's jogs (the Jog
-// panel) until the real arm matches, Record, and Save once both poses are recorded.
+// panel) until the real arm matches, Record, and Save once both poses are recorded. Then each of
+// the joint's end stops: jogged onto until it stops following, and marked.
 import { $, el, fmt } from './dom.js';
 import * as api from './api-client.js';
 import * as store from './store.js';
 import { command } from './command.js';
 import { refreshControls } from './controls.js';
-import { JOINTS, JOINT_LABELS, readServoCalibration, readCalibratedJoint, readCalibrationSaved } from './contract.js';
+import { JOINTS, JOINT_LABELS, readServoCalibration, readCalibratedJoint, readCalibrationSaved, readEndMarked } from './contract.js';
 import { showError } from './notices.js';
 
 const CALIBRATED = JOINTS.filter((name) => name !== 'gripper');
@@ -23,6 +24,13 @@ function describe(joint) {
   const source = joint.measured ? 'measured on this arm' : "the config's nominal";
   const reach = joint.reach_deg?.length === 2 ? ` · reaches ${fmt(joint.reach_deg[0], 1)}…${fmt(joint.reach_deg[1], 1)}°` : '';
   return `${fmt(c.us_per_deg, 2)} µs/° ${c.direction > 0 ? '' : 'reversed '}· neutral ${fmt(c.neutral_us, 1)} µs at ${fmt(c.neutral_deg, 0)}° (${source})${reach}`;
+}
+
+function describeRange(joint) {
+  if (!joint?.calibration) return '';
+  const { min_us: low, max_us: high } = joint.calibration;
+  const source = joint.range ? 'from its end stops' : "the config's: no end marked yet";
+  return `pulses ${fmt(low, 0)}…${fmt(high, 0)} µs (${source})`;
 }
 
 function showGhost(joint, index) {
@@ -49,6 +57,7 @@ function referenceItem(joint, reference, index) {
 function showJoint() {
   const joint = chosen();
   $('#calibration-status').textContent = joint ? describe(joint) : '';
+  $('#calibration-range').textContent = describeRange(joint);
   $('#calibration-references').replaceChildren(...(joint?.references ?? []).map((ref, i) => referenceItem(joint, ref, i)));
   showGhost(joint, shownReference);
   refreshControls($('#calibration-panel'));
@@ -94,6 +103,22 @@ async function save() {
   }
 }
 
+async function markEnd() {
+  const joint = chosen();
+  if (!joint) return;
+  const answer = await command(`Mark the ${JOINT_LABELS[joint.name]}'s end`, 'POST', `/api/calibration/servos/${joint.name}/ends`);
+  if (!answer) return;
+  const marked = readEndMarked(answer);
+  if (marked.joint) replaceJoint(marked.joint);
+  if (marked.record) {
+    const { record } = marked;
+    // The bound the stop moved; the other is as it was.
+    const bound = record.after.min_us !== record.before.min_us ? record.after.min_us : record.after.max_us;
+    const board = marked.eeprom === 'written' ? 'the board holds it' : `the board gets it at the next connect (${marked.eeprom})`;
+    $('#calibration-result').textContent = `version ${record.version}: ${JOINT_LABELS[joint.name]} ${record.end} end at ${fmt(record.stop_us, 0)} µs, backed off to ${fmt(bound, 0)} µs; ${board}`;
+  }
+}
+
 async function forget() {
   const joint = chosen();
   if (!joint) return;
@@ -109,4 +134,5 @@ export function mountCalibrationPanel() {
   });
   $('#calibration-save').addEventListener('click', save);
   $('#calibration-forget').addEventListener('click', forget);
+  $('#calibration-mark-end').addEventListener('click', markEnd);
 }

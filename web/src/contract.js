@@ -105,12 +105,16 @@ const SHAPES = {
   boardFirmware: { version: 'string' },
   doctor: { ok: 'boolean', checks: 'array' },
   check: { name: 'string', ok: 'boolean', found: 'string', fix: 'string|null' },
-  servoCalibration: { version: 'integer', joints: 'array', history: 'array' },
-  calibratedJoint: { name: 'string', channel: 'integer', references: 'array', calibration: 'object', measured: 'boolean', reach_deg: 'array' },
+  servoCalibration: { version: 'integer', joints: 'array', history: 'array', end_history: 'array' },
+  calibratedJoint: { name: 'string', channel: 'integer', references: 'array', calibration: 'object', measured: 'boolean', range: 'object|null', reach_deg: 'array' },
+  pulseRange: { min_us: 'number', max_us: 'number' },
+  endRecord: { version: 'integer', at: 'string', joint: 'string', end: 'string', stop_us: 'number', before: 'object', after: 'object' },
+  endMarked: { record: 'object', joint: 'object', eeprom: 'string' },
   reference: { angle_deg: 'number', looks_like: 'string', pose_deg: 'array', recorded_us: 'number|null' },
   servoMapping: { neutral_us: 'number', neutral_deg: 'number', us_per_deg: 'number', direction: 'integer', min_us: 'number', max_us: 'number' },
   calibrationRecord: { version: 'integer', at: 'string', joint: 'string', references: 'array', before: 'object', after: 'object' },
-  sensorCalibration: { version: 'integer', gain: 'number|null', offset_v: 'number|null', typical: 'array', curve: 'array', ambiguous_below_mm: 'number', sweep: 'object', history: 'array' },
+  sensorCalibration: { version: 'integer', gain: 'number|null', offset_v: 'number|null', typical: 'array', curve: 'array', ambiguous_below_mm: 'number', sweep: 'object', history: 'array', checks: 'array' },
+  gaugeCheck: { at: 'string', sweep_version: 'integer', height_mm: 'number', measured_mm: 'number', error_mm: 'number', distance_mm: 'number', raised: 'boolean', within_tolerance: 'boolean' },
   sweep: { state: 'string', points: 'array', total: 'integer', record: 'object|null', baseline_mm: 'number|null', started_at: 'string|null', finished_at: 'string|null', error: 'object|null' },
   sweepPoint: { distance_mm: 'number', volts: 'number' },
   sweepRecord: { version: 'integer', at: 'string', gain: 'number', offset_v: 'number', fold_mm: 'number|null', rms_error_mm: 'number', max_error_mm: 'number', arm_time_s: 'number', points: 'array' },
@@ -313,6 +317,23 @@ export function readCalibratedJoint(raw, where = 'joint') {
     ...joint,
     references: list(joint.references ?? [], `${where}.references`).map((ref, i) => read(ref, `${where}.references[${i}]`, SHAPES.reference)),
     calibration: joint.calibration && read(joint.calibration, `${where}.calibration`, SHAPES.servoMapping),
+    range: nullable(joint.range, `${where}.range`, (range, at) => read(range, at, SHAPES.pulseRange)),
+  };
+}
+
+function readEndRecord(raw, where) {
+  const record = read(raw, where, SHAPES.endRecord);
+  return { ...record, before: read(record.before, `${where}.before`, SHAPES.pulseRange), after: read(record.after, `${where}.after`, SHAPES.pulseRange) };
+}
+
+// POST /api/calibration/servos/{joint}/ends: the end marked, the joint as it is now, and whether
+// the board's EEPROM took the range ("written") or why not.
+export function readEndMarked(raw, where = 'POST /api/calibration/servos/{joint}/ends') {
+  const marked = read(raw, where, SHAPES.endMarked);
+  return {
+    record: marked.record && readEndRecord(marked.record, `${where}.record`),
+    joint: marked.joint && readCalibratedJoint(marked.joint, `${where}.joint`),
+    eeprom: marked.eeprom,
   };
 }
 
@@ -323,6 +344,7 @@ export function readServoCalibration(raw, where = 'GET /api/calibration/servos')
     version: all.version,
     joints: list(all.joints ?? [], `${where}.joints`).map((joint, i) => readCalibratedJoint(joint, `${where}.joints[${i}]`)),
     history: list(all.history ?? [], `${where}.history`).map((record, i) => read(record, `${where}.history[${i}]`, SHAPES.calibrationRecord)),
+    endHistory: list(all.end_history ?? [], `${where}.end_history`).map((record, i) => readEndRecord(record, `${where}.end_history[${i}]`)),
   };
 }
 
@@ -370,7 +392,13 @@ export function readSensorCalibration(raw, where = 'GET /api/calibration/sensor'
     curve: readCurve(all.curve, `${where}.curve`),
     sweep: all.sweep && readSweep(all.sweep, `${where}.sweep`),
     history: list(all.history ?? [], `${where}.history`).map((r, i) => readSweepRecord(r, `${where}.history[${i}]`)),
+    checks: list(all.checks ?? [], `${where}.checks`).map((c, i) => readGaugeCheck(c, `${where}.checks[${i}]`)),
   };
+}
+
+// A gauge block measured as a sort would: the height given, the one measured, the error.
+export function readGaugeCheck(raw, where = 'POST /api/calibration/sensor/check') {
+  return read(raw, where, SHAPES.gaugeCheck);
 }
 
 // Every error answer: {"error": {code, message, field?}}, field naming the member at fault.

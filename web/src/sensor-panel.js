@@ -1,13 +1,14 @@
 // Calibrating the IR sensor with the arm as the gauge: one button starts the sweep, each point
 // arrives on the `sensor_sweep` topic and is plotted at once against the typical curve, and the
-// fitted curve and every point's error through it are drawn when the fit is saved.
+// fitted curve and every point's error through it are drawn when the fit is saved. Then, if the
+// operator has one, a gauge block of known height is measured as a sort would measure it.
 import uPlot from 'uplot';
 import { $, fmt } from './dom.js';
 import * as api from './api-client.js';
 import { command } from './command.js';
 import { refreshControls } from './controls.js';
 import { onTopic } from './ws-stream.js';
-import { readSensorCalibration, readSweep } from './contract.js';
+import { readGaugeCheck, readSensorCalibration, readSweep } from './contract.js';
 import { loadPoses } from './teach-panel.js';
 import { showError, showInfo } from './notices.js';
 
@@ -97,6 +98,8 @@ function showCalibration(calibration) {
     ? 'never swept: the datasheet\'s typical curve is in effect'
     : `sweep ${calibration.version} in effect: gain ${fmt(calibration.gain, 3)}, offset ${fmt(calibration.offset_v, 3)} V`;
   const last = calibration.history.at(-1) ?? null;
+  const check = calibration.checks.at(-1);
+  if (check) showCheck(check);
   if (calibration.sweep && calibration.sweep.state !== 'idle') showSweep(calibration.sweep);
   else {
     curveChart.setData(curveData(last ? last.points : []));
@@ -112,6 +115,18 @@ export async function loadSensorCalibration() {
   }
 }
 
+function showCheck(check) {
+  const sign = check.error_mm >= 0 ? '+' : '−';
+  const verdict = check.within_tolerance ? 'within 2 mm' : 'more than 2 mm off: is the block on the middle of the area? Sweep the sensor again';
+  $('#gauge-result').textContent = `${fmt(check.height_mm, 1)} mm block measured ${fmt(check.measured_mm, 1)} mm (${sign}${fmt(Math.abs(check.error_mm), 1)} mm): ${verdict}`;
+}
+
+async function checkGauge() {
+  const height = Number($('#gauge-height').value);
+  const answer = await command('Measure the gauge block', 'POST', '/api/calibration/sensor/check', { height_mm: height });
+  if (answer) showCheck(readGaugeCheck(answer));
+}
+
 async function startSweep() {
   const answer = await command('Sweep the sensor', 'POST', '/api/calibration/sensor/sweep');
   if (answer) showSweep(readSweep(answer, 'POST /api/calibration/sensor/sweep'));
@@ -120,6 +135,7 @@ async function startSweep() {
 export function mountSensorPanel() {
   createCharts();
   $('#sweep-start').addEventListener('click', startSweep);
+  $('#gauge-check').addEventListener('click', checkGauge);
   onTopic('sensor_sweep', (data) => {
     const sweep = readSweep(data);
     showSweep(sweep);
