@@ -47,19 +47,24 @@ Result<ReferencePoint> parse_reference(const json& j, const std::string& path) {
     return ReferencePoint{*angle * kDeg, *pulse};
 }
 
+// The joint a record names, by its index.
+Result<int> record_joint(const json& j, std::string& name, const std::string& path) {
+    name = j.contains("joint") && j.at("joint").is_string() ? j.at("joint").get<std::string>() : "";
+    const int joint = joint_index(name);
+    if (joint < 0) return invalid(path + ".joint", "is not one of the arm's joints");
+    return joint;
+}
+
 Result<CalibrationRecord> parse_record(const json& j, const arm::ArmConfig& nominal, int previous,
                                        const std::string& path) {
-    if (!j.is_object()) return invalid(path, "must be an object");
+    auto stamp = record_stamp(j, previous, kSection, path);
+    if (!stamp) return stamp.error();
     CalibrationRecord r;
-    auto version = version_field(j, previous, kSection, path);
-    if (!version) return version.error();
-    r.version = *version;
-    auto at = time_field(j, kSection, path);
-    if (!at) return at.error();
-    r.at = *at;
-    r.joint = j.contains("joint") && j.at("joint").is_string() ? j.at("joint").get<std::string>() : "";
-    const int joint = joint_index(r.joint);
-    if (joint < 0) return invalid(path + ".joint", "is not one of the arm's joints");
+    r.version = stamp->version;
+    r.at = stamp->at;
+    auto found = record_joint(j, r.joint, path);
+    if (!found) return found.error();
+    const int joint = *found;
     const auto& refs = j.contains("references") ? j.at("references") : json();
     if (!refs.is_array() || refs.size() != 2) return invalid(path + ".references", "must be two references");
     for (std::size_t i = 0; i < 2; ++i) {
@@ -88,17 +93,14 @@ Result<PulseRange> parse_range(const json& j, const arm::ServoCalibration& nomin
 }
 
 Result<EndRecord> parse_end_record(const json& j, const arm::ArmConfig& nominal, int previous, const std::string& path) {
-    if (!j.is_object()) return invalid(path, "must be an object");
+    auto stamp = record_stamp(j, previous, kSection, path);
+    if (!stamp) return stamp.error();
     EndRecord r;
-    auto version = version_field(j, previous, kSection, path);
-    if (!version) return version.error();
-    r.version = *version;
-    auto at = time_field(j, kSection, path);
-    if (!at) return at.error();
-    r.at = *at;
-    r.joint = j.contains("joint") && j.at("joint").is_string() ? j.at("joint").get<std::string>() : "";
-    const int joint = joint_index(r.joint);
-    if (joint < 0) return invalid(path + ".joint", "is not one of the arm's joints");
+    r.version = stamp->version;
+    r.at = stamp->at;
+    auto found = record_joint(j, r.joint, path);
+    if (!found) return found.error();
+    const int joint = *found;
     const std::string end = j.contains("end") && j.at("end").is_string() ? j.at("end").get<std::string>() : "";
     if (end != "min" && end != "max") return invalid(path + ".end", "must be \"min\" or \"max\"");
     r.end = end == "min" ? End::min : End::max;

@@ -39,4 +39,20 @@ inline Result<int> version_field(const nlohmann::json& object, int previous, con
     return version;
 }
 
+struct RecordStamp {
+    int version = 0;
+    UtcTime at;
+};
+
+// What every history record starts with: an object, its version (above `previous`) and date.
+inline Result<RecordStamp> record_stamp(const nlohmann::json& object, int previous, const std::string& section,
+                                        const std::string& path) {
+    if (!object.is_object()) return invalid_field(section, path, "must be an object");
+    auto version = version_field(object, previous, section, path);
+    if (!version) return version.error();
+    auto at = time_field(object, section, path);
+    if (!at) return at.error();
+    return RecordStamp{*version, *at};
+}
+
 }  // namespace armd::calibration

@@ -41,14 +41,9 @@ Result<sensor::FittedPoint> parse_point(const json& j, const std::string& path) 
 }
 
 Result<SweepRecord> parse_record(const json& j, int previous, const std::string& path) {
-    if (!j.is_object()) return invalid(path, "must be an object");
-    SweepRecord r;
-    auto version = version_field(j, previous, kSection, path);
-    if (!version) return version.error();
-    r.version = *version;
-    auto at = time_field(j, kSection, path);
-    if (!at) return at.error();
-    r.at = *at;
+    auto stamp = record_stamp(j, previous, kSection, path);
+    if (!stamp) return stamp.error();
+    SweepRecord r{.version = stamp->version, .at = stamp->at, .fit = {}, .arm_time_s = 0.0};
     for (auto [key, target] : {std::pair{"gain", &r.fit.gain}, std::pair{"offset_v", &r.fit.offset_v}}) {
         auto value = number_field(j, key, kSection, path);
         if (!value) return value.error();
