@@ -205,9 +205,10 @@ arm::ArmConfig calibrated_arm(arm::ArmConfig nominal, const ServoCalibrationSect
         if (it == section.ranges.end()) continue;
         cal.min_us = it->second.min_us;
         cal.max_us = it->second.max_us;
-        // Through the mapping in effect: a later fit moves the angles, never the pulses.
-        const auto angle = [&cal](double us) { return cal.neutral_rad + (us - cal.neutral_us) / (cal.direction * cal.us_per_rad); };
-        const double a = angle(cal.min_us), b = angle(cal.max_us);
+        // Through the mapping in effect: a later fit moves the angles, never the pulses. Both
+        // bounds lie in the range they bound, so neither conversion can be refused.
+        const double a = arm::angle_for_pulse(cal, cal.min_us).value();
+        const double b = arm::angle_for_pulse(cal, cal.max_us).value();
         joint.limits.min_rad = std::max(joint.limits.min_rad, std::min(a, b));
         joint.limits.max_rad = std::min(joint.limits.max_rad, std::max(a, b));
     }

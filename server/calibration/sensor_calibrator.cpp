@@ -31,7 +31,7 @@ asio::awaitable<Result<GaugeCheck>> SensorCalibrator::check_gauge(double height_
     if (busy()) co_return make_error("sweep_running", "the sensor is being swept");
     auto measured = co_await sorting_.measure_gauge();
     if (!measured) co_return measured.error();
-    const GaugeCheck check{.at = std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now()),
+    const GaugeCheck check{.at = utc_now(),
                            .sweep_version = section_.latest_version(),
                            .height_m = height_m,
                            .measured_m = measured->height_m,
@@ -79,8 +79,7 @@ Result<SweepRecord> SensorCalibrator::fit_and_save(const sorting::SweepResult& s
     SensorCalibrationSection next = section_;
     next.gain = fit->gain;
     next.offset_v = fit->offset_v;
-    const auto now = std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now());
-    next.history.push_back({section_.latest_version() + 1, UtcTime(now.time_since_epoch()), *fit, swept.arm_time_s});
+    next.history.push_back({section_.latest_version() + 1, utc_now(), *fit, swept.arm_time_s});
     auto model = calibrated_sensor(nominal_, next);
     if (!model) return model.error();
     auto before = calibrated_sensor(nominal_, section_);

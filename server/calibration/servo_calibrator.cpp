@@ -14,12 +14,6 @@ ServoCalibrator::ServoCalibrator(device::Device& device, std::filesystem::path c
       section_(std::move(saved)),
       apply_(std::move(apply)) {}
 
-namespace {
-
-UtcTime now() { return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now()); }
-
-}  // namespace
-
 Result<double> ServoCalibrator::held_pulse(int joint) const {
     const auto& state = device_.state();
     const auto& config = nominal_.joints[static_cast<std::size_t>(joint)];
@@ -74,7 +68,7 @@ Result<EndRecord> ServoCalibrator::save_end(int joint, const EndMark& mark) {
     (mark.limit_us < mark.stop_us ? range.max_us : range.min_us) = mark.limit_us;
     ServoCalibrationSection next = section_;
     next.ranges[config.name] = range;
-    const EndRecord record{.version = next.latest_version() + 1, .at = now(), .joint = config.name,
+    const EndRecord record{.version = next.latest_version() + 1, .at = utc_now(), .joint = config.name,
                            .end = mark.end, .stop_us = mark.stop_us, .before = old_range, .after = range};
     next.end_history.push_back(record);
     if (auto applied = apply_(calibrated_arm(nominal_, next)); !applied) return applied.error();
@@ -103,7 +97,7 @@ Result<CalibrationRecord> ServoCalibrator::save(int joint) {
     ServoCalibrationSection next = section_;
     next.servos[name] = mapping_of(*fitted);
     const CalibrationRecord record{.version = next.latest_version() + 1,
-                                   .at = now(),
+                                   .at = utc_now(),
                                    .joint = name,
                                    .references = points,
                                    .before = mapping_of(current),

@@ -11,6 +11,8 @@ namespace armd {
 // The store's timestamps are this type too.
 using UtcTime = std::chrono::sys_time<std::chrono::microseconds>;
 
+inline UtcTime utc_now() { return std::chrono::time_point_cast<std::chrono::microseconds>(std::chrono::system_clock::now()); }
+
 std::string iso_text(UtcTime t);
 // "2024-05-01T12:00:00Z", with optional fractional seconds; nullopt for anything else.
 std::optional<UtcTime> parse_iso(std::string_view text);

@@ -102,10 +102,7 @@ asio::awaitable<Status> DeviceCore::write_saved_settings(bool during_handshake) 
     co_return Ok{};
 }
 
-asio::awaitable<Status> DeviceCore::save_settings() {
-    const auto self = shared_from_this();
-    co_return co_await write_saved_settings(false);
-}
+asio::awaitable<Status> DeviceCore::save_settings() { co_return co_await write_saved_settings(false); }
 
 asio::awaitable<Status> DeviceCore::configure() {
     const auto session = session_;

@@ -11,8 +11,8 @@ namespace {
 
 std::string unwired(const Domain& d) {
     std::string names;
-    const auto check = [&names](const void* service, const char* name) {
-        if (service) return;
+    const auto check = [&names](bool wired, const char* name) {
+        if (wired) return;
         names += names.empty() ? "" : ", ";
         names += name;
     };
@@ -24,8 +24,8 @@ std::string unwired(const Domain& d) {
     check(d.firmware, "firmware");
     check(d.calibrator, "calibrator");
     check(d.sensor_calibrator, "sensor_calibrator");
-    if (!d.connect) check(nullptr, "connect");
-    if (!d.disconnect) check(nullptr, "disconnect");
+    check(static_cast<bool>(d.connect), "connect");
+    check(static_cast<bool>(d.disconnect), "disconnect");
     return names;
 }
 
