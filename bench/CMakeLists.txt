@@ -2,6 +2,8 @@ if(NOT ARMD_BENCH)
     return()
 endif()
 find_package(benchmark REQUIRED)
+# The benches' shared helpers (bench_must.hpp).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 set(ARMD_BENCHES arm device motion store sorting api)
 foreach(bench IN LISTS ARMD_BENCHES)

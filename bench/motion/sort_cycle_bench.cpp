@@ -15,30 +15,19 @@
 #include "motion/joint_move.hpp"
 #include "motion/pick_place.hpp"
 
+#include "bench_cycle.hpp"
+
 namespace {
 
+using armd::bench::kBucket;
+using armd::bench::kDown;
+using armd::bench::kMeasureGrip;
+using armd::bench::kObject;
+using armd::bench::must;
 using armd::motion::ArmState;
 using armd::motion::MotionModel;
 using armd::motion::MotionPlan;
 using armd::motion::Strategy;
-
-constexpr double kDown = -std::numbers::pi / 2.0;
-
-// The poses until config/al5d.json carries taught ones: the measure pose puts the IR sensor
-// (35 mm outward of the grip point, 45 mm behind it) 138 mm above the sorting area at 200 mm,
-// the paper's empty-area baseline; a 50 mm object stands there; the bucket is to the left.
-const Eigen::Vector3d kMeasureGrip(0.165, 0.0, 0.093);
-const armd::motion::PickTarget kObject{Eigen::Vector3d(0.20, 0.0, 0.05), 0.025, 0.04, 0.020, 0.0};
-const Eigen::Vector3d kBucket(0.0, 0.20, 0.12);
-
-template <typename T>
-T must(armd::Result<T> r, const char* what) {
-    if (!r.ok()) {
-        std::fprintf(stderr, "%s: %s: %s\n", what, r.error().code.c_str(), r.error().message.c_str());
-        std::exit(1);
-    }
-    return std::move(r.value());
-}
 
 ArmState at(const MotionModel& m, const Eigen::Vector3d& p, const ArmState& near, double width) {
     const auto q = armd::arm::solve_ik(m.arm, armd::arm::Pose{p, kDown, 0.0}, near.q);

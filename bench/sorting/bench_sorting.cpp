@@ -19,22 +19,16 @@
 #include "sim/sim_host.hpp"
 #include "sorting/sorting_service.hpp"
 
+#include "bench_must.hpp"
+
 namespace {
 
 using namespace armd;
 using motion::ArmState;
 using motion::Strategy;
+using bench::must;
 
 constexpr double kTimeFactor = 4.0;
-
-template <typename T>
-T must(Result<T> r, const char* what) {
-    if (!r.ok()) {
-        std::fprintf(stderr, "%s: %s: %s\n", what, r.error().code.c_str(), r.error().message.c_str());
-        std::exit(1);
-    }
-    return std::move(r.value());
-}
 
 ArmState down_at(const arm::ArmConfig& arm, Eigen::Vector3d p, const ArmState& near, double width) {
     return {must(arm::solve_ik(arm, arm::Pose{p, -std::numbers::pi / 2, 0.0}, near.q), "pose"), width};

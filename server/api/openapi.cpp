@@ -108,7 +108,10 @@ json error_schema() {
     using namespace schema;
     json error = object({{"code", with_description(string(), "stable, snake_case")},
                          {"message", with_description(string(), "for people")},
-                         optional("field", with_description(string(), "the body member or query parameter at fault"))});
+                         optional("field", with_description(string(), "the body member or query parameter at fault")),
+                         optional("zone", with_description(string(), "keep_out: the zone, or \"table\"")),
+                         optional("link", with_description(text({"upper_arm", "forearm", "hand"}),
+                                                           "keep_out: the part of the arm that would enter it"))});
     error["description"] = "a refused lease adds the lease's state (held, holder, expires_in_ms, timeout_ms)";
     return object({{"error", std::move(error)}});
 }

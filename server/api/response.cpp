@@ -54,6 +54,7 @@ Response error_response(unsigned status, std::string_view code, std::string_view
 Response error_response(unsigned status, const Error& error) {
     nlohmann::json details = nlohmann::json::object();
     if (!error.field.empty()) details["field"] = error.field;
+    for (const auto& [name, value] : error.context) details[name] = value;
     return error_response(status, error.code, error.message, details);
 }
 

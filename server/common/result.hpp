@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace armd {
 
@@ -14,6 +15,9 @@ struct Error {
     std::string code;
     std::string message;
     std::string field = {};
+    // Named facts a client may act on without parsing the sentence, as (member, value): a
+    // keep-out refusal's zone and link.
+    std::vector<std::pair<std::string, std::string>> context = {};
 };
 
 template <typename T>

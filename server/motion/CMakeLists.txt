@@ -5,6 +5,8 @@ add_library(armd_motion STATIC
     channel_pulses.cpp
     group_timing.cpp
     joint_move.cpp
+    keep_out.cpp
+    keep_out_path.cpp
     motion_model.cpp
     motion_plan.cpp
     pick_place.cpp

@@ -18,6 +18,7 @@ add_library(armd_routes STATIC
     http_errors.cpp
     job_routes.cpp
     jog_routes.cpp
+    keep_out_routes.cpp
     metrics_feed.cpp
     mode_routes.cpp
     move_routes.cpp

@@ -184,6 +184,21 @@ void add_poses(api::Router& r) {
                                                  {"placement", text({"drop", "slot"})}}))}}));
 }
 
+void add_keep_out(api::Router& r) {
+    const json corner = with_description(array(number("mm"), 3), "[x, y, z] in base coordinates");
+    r.add_schema("KeepOutZone", object({{"name", with_description(string(), "1..40 letters, digits, '_' or '-'")},
+                                        {"min_mm", corner},
+                                        {"max_mm", corner}}));
+    r.add_schema("KeepOut",
+                 object({{"margin_mm", with_description(number("mm"), "kept clear around the body")},
+                         {"table", with_description(boolean(), "whether the links are kept off the table")},
+                         {"body_radius_mm", object({{"base", number("mm")},
+                                                    {"upper_arm", number("mm")},
+                                                    {"forearm", number("mm")},
+                                                    {"hand", number("mm")}})},
+                         {"zones", array(ref("KeepOutZone"))}}));
+}
+
 void add_sim(api::Router& r) {
     r.add_schema("SimTruth",
                  object({{"time_s", number("s")},
@@ -286,6 +301,7 @@ void add_domain_schemas(api::Router& router) {
     add_jobs(router);
     add_arm(router);
     add_poses(router);
+    add_keep_out(router);
     add_sim(router);
     router.add_schema("Status", object({{"link", ref("Link")},
                                         {"device", ref("Device")},

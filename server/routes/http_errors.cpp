@@ -8,7 +8,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 25> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 27> kStatuses = {{
     {"job_running", 409},
     {"flash_running", 409},
     {"port_busy", 409},
@@ -17,11 +17,13 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 25> kStatuses = {{
     {"job_not_running", 409},
     {"motion_running", 409},
     {"sweep_running", 409},
+    {"zone_occupied", 409},
     {"not_found", 404},
     {"unknown_job", 404},
     {"unknown_pose", 404},
     {"unknown_joint", 404},
     {"unknown_reference", 404},
+    {"unknown_zone", 404},
     {"not_simulated", 404},
     {"invalid_request", 400},
     {"invalid_parameters", 400},
@@ -51,7 +53,7 @@ std::vector<api::ErrorSpec> motion_errors() {
     api::ErrorSpec refused{422, {"position_unknown", "link_down", "board_reset", "limp", "joint_limit",
                                  "width_out_of_range", "out_of_reach", "below_table", "singular", "invalid_target",
                                  "invalid_argument", "pulse_out_of_range", "over_budget", "overloaded",
-                                 "path_deviation", "stopped", "aborted", "emergency_stop", "interrupted", "fault"}};
+                                 "path_deviation", "keep_out", "stopped", "aborted", "emergency_stop", "interrupted", "fault"}};
     for (auto& code : device::errors::firmware_error_codes()) refused.codes.push_back(std::move(code));
     return {{409, {"motion_running", "job_running"}}, std::move(refused), {503, {"timeout"}}};
 }

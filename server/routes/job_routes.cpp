@@ -123,7 +123,7 @@ void add_job_routes(api::Server& server, Domain& d) {
           {.summary = "Start a sort mode; 409 if a job runs", .access = api::Access::control,
            .body = kStart, .response_schema = ref("Job"), .success_status = 201,
            .errors = {{400, {"invalid_parameters"}}, {409, {"job_running", "motion_running"}},
-                      {422, {"link_down", "stopped"}}, {500, {"db_error"}}}},
+                      {422, {"link_down", "stopped", "keep_out"}}, {500, {"db_error"}}}},
           api::SyncHandler([&d](api::RequestContext& ctx) { return start_job(d, ctx); }));
     r.add("GET", "/api/jobs",
           {.summary = "Jobs, newest first", .access = api::Access::public_read, .response_schema = ref("JobPage"),

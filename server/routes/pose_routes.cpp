@@ -42,7 +42,7 @@ void add_pose_routes(api::Server& server, Domain& d) {
           {.summary = "Measure the empty sorting area and save it as the baseline", .access = api::Access::control,
            .response_schema = object({{"baseline_mm", number("mm")}}),
            .errors = with(config_errors, {{422, {"baseline_out_of_range", "baseline_too_close", "sensor_noisy",
-                                                 "sensor_stuck", "ambiguous_reading", "link_down", "stopped",
+                                                 "sensor_stuck", "ambiguous_reading", "link_down", "stopped", "keep_out",
                                                  "invalid_settings"}},
                                           {503, {"timeout"}}})},
           api::Handler([&d](api::RequestContext&) { return baseline(d); }));

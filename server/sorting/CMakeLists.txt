@@ -14,6 +14,7 @@ add_library(armd_sorting STATIC
     job.cpp
     job_recovery.cpp
     job_runner.cpp
+    keep_out_section.cpp
     measurement.cpp
     motion_executor.cpp
     plan_runner.cpp

@@ -41,6 +41,30 @@ Result<arm::ServoTarget> ramp_for(const motion::MotionModel& m, const Continuous
 
 }  // namespace
 
+// The ramp ends where the joint, turning alone, would first bring the arm into a keep-out zone.
+// The pulse is rounded towards where the servo is, so it stops short of that angle, not past it.
+Result<arm::ServoTarget> MotionExecutor::clear_ramp(arm::ServoTarget ramp, const ContinuousJogRequest& r) const {
+    if (r.joint == arm::kJointCount) return ramp;
+    arm::JointVector q;
+    for (int i = 0; i < arm::kJointCount; ++i) {
+        const auto& angle = device_.state().joint_rad[static_cast<std::size_t>(i)];
+        if (!angle) return make_error("position_unknown", "the " + model_.arm.joints[static_cast<std::size_t>(i)].name +
+                                                              " servo is limp, so the jog's path cannot be checked");
+        q[i] = *angle;
+    }
+    const auto& cal = model_.arm.joints[static_cast<std::size_t>(r.joint)].calibration;
+    auto end = arm::angle_for_pulse(cal, ramp.pulse_us);
+    if (!end) return end.error();
+    auto clear = motion::clear_until(model_.arm.geometry, keep_out_, q, r.joint, *end);
+    if (!clear) return clear.error();
+    if (*clear == *end) return ramp;
+    const auto pulse = arm::pulse_for_angle(cal, *clear);
+    if (!pulse) return pulse.error();
+    const int now = device_.state().pulses_us[static_cast<std::size_t>(ramp.channel)];
+    ramp.pulse_us = static_cast<int>(*pulse > now ? std::floor(*pulse) : std::ceil(*pulse));
+    return ramp;
+}
+
 awaitable<Status> MotionExecutor::start_continuous(ContinuousJogRequest request) {
     auto claimed = claim(MotionClaim::Holder::operator_motion);
     if (!claimed) co_return claimed.error();
@@ -49,11 +73,13 @@ awaitable<Status> MotionExecutor::start_continuous(ContinuousJogRequest request)
     if (!ramp) co_return ramp.error();
     if (device_.state().pulses_us[static_cast<std::size_t>(ramp->channel)] == 0)
         co_return make_error("position_unknown", "the servo is limp: move to joint angles or a pose first");
+    const auto clear = clear_ramp(*ramp, request);
+    if (!clear) co_return clear.error();
     jog_ = std::move(*claimed);
     arm_deadman();
     // A named group: GCC 12 cannot keep a braced temporary alive across co_await.
     std::vector<arm::ServoTarget> group;
-    group.push_back(*ramp);
+    group.push_back(*clear);
     auto sent = co_await device_.move(std::move(group), std::chrono::milliseconds(0));
     if (!sent) {
         jog_.reset();

@@ -12,8 +12,12 @@ namespace armd::sorting {
 using boost::asio::awaitable;
 
 MotionExecutor::MotionExecutor(boost::asio::any_io_executor executor, device::Device& device,
-                               motion::MotionModel model)
-    : executor_(executor), device_(device), model_(std::move(model)), deadman_(executor) {}
+                               motion::MotionModel model, motion::KeepOut keep_out)
+    : executor_(executor),
+      device_(device),
+      model_(std::move(model)),
+      keep_out_(std::move(keep_out)),
+      deadman_(executor) {}
 
 Result<std::shared_ptr<MotionClaim>> MotionExecutor::claim(MotionClaim::Holder holder) {
     if (const auto running = current_.lock()) {
@@ -33,6 +37,27 @@ Status MotionExecutor::set_model(motion::MotionModel model) {
     if (auto idle = claim(MotionClaim::Holder::operator_motion); !idle) return idle.error();
     model_ = std::move(model);
     return Ok{};
+}
+
+Status MotionExecutor::set_keep_out(motion::KeepOut keep_out) {
+    if (auto idle = claim(MotionClaim::Holder::operator_motion); !idle) return idle.error();
+    if (auto valid = motion::validate_keep_out(model_.arm.geometry, keep_out); !valid) return valid;
+    if (const auto here = current()) {
+        if (auto clear = motion::check_pose(model_.arm.geometry, keep_out, here->q); !clear) {
+            Error occupied = clear.error();
+            occupied.code = "zone_occupied";
+            occupied.message = "where the arm stands now, " + occupied.message + ": move it clear first";
+            return occupied;
+        }
+    }
+    keep_out_ = std::move(keep_out);
+    return Ok{};
+}
+
+Result<motion::MotionPlan> MotionExecutor::guarded(motion::MotionPlan plan) const {
+    motion::BoardPulses start{};
+    for (std::size_t ch = 0; ch < start.size(); ++ch) start[ch] = device_.state().pulses_us[ch];
+    return motion::guard_plan(model_.arm, keep_out_, start, std::move(plan));
 }
 
 Result<motion::ArmState> MotionExecutor::current() const {
@@ -80,11 +105,15 @@ Result<motion::MotionPlan> MotionExecutor::first_moves(const motion::ArmState& t
 }
 
 awaitable<Result<PlanReport>> MotionExecutor::run(MotionClaim& claim, const motion::MotionPlan& plan) {
-    co_return co_await run_plan(device_, claim.token, plan);
+    auto safe = guarded(plan);
+    if (!safe) co_return safe.error();
+    co_return co_await run_plan(device_, claim.token, *safe);
 }
 
 awaitable<Status> MotionExecutor::run_claimed(std::shared_ptr<MotionClaim> claim, motion::MotionPlan plan) {
-    auto done = co_await run_plan(device_, claim->token, plan);
+    auto safe = guarded(std::move(plan));
+    if (!safe) co_return safe.error();
+    auto done = co_await run_plan(device_, claim->token, *safe);
     if (!done) co_return done.error();
     co_return Ok{};
 }

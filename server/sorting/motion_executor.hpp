@@ -14,6 +14,8 @@
 #include "common/result.hpp"
 #include "device/device.hpp"
 #include "motion/arm_state.hpp"
+#include "motion/keep_out.hpp"
+#include "motion/keep_out_path.hpp"
 #include "motion/motion_model.hpp"
 #include "motion/motion_plan.hpp"
 #include "sorting/cancel_token.hpp"
@@ -41,7 +43,8 @@ class MotionExecutor {
 public:
     static constexpr std::chrono::milliseconds kDeadman{300};
 
-    MotionExecutor(boost::asio::any_io_executor executor, device::Device& device, motion::MotionModel model);
+    MotionExecutor(boost::asio::any_io_executor executor, device::Device& device, motion::MotionModel model,
+                   motion::KeepOut keep_out);
     MotionExecutor(const MotionExecutor&) = delete;
     MotionExecutor& operator=(const MotionExecutor&) = delete;
 
@@ -53,12 +56,20 @@ public:
     // "motion_running" (409): a move planned through the old one is still running.
     Status set_model(motion::MotionModel model);
 
+    // Where no part of the arm may go, for every plan and jog from now on. Error codes:
+    // "job_running", "motion_running" (409), validate_keep_out's, "zone_occupied" (409: the arm,
+    // where it stands, is inside a zone or too near the table).
+    Status set_keep_out(motion::KeepOut keep_out);
+    const motion::KeepOut& keep_out() const { return keep_out_; }
+
     // Where the arm is; error "position_unknown" while a servo is limp.
     Result<motion::ArmState> current() const;
     // Where the arm is, with what is not known (a limp servo) taken from `fallback`.
     motion::ArmState known_or(const motion::ArmState& fallback) const;
 
     // Under a claim: a plan, run as plan_runner.hpp prescribes; what the sensor saw meanwhile.
+    // Every plan is checked against the keep-out zones first (keep_out_path.hpp), and may run
+    // regrouped for it: error "keep_out", nothing sent.
     boost::asio::awaitable<Result<PlanReport>> run(MotionClaim& claim, const motion::MotionPlan& plan);
     // Every limp servo to its place in `target`, alone, in turn and at once (none: no steps).
     // Nothing is known of where such a servo is, so no ramp and no current budget can be planned
@@ -89,6 +100,9 @@ public:
 
 private:
     Result<std::shared_ptr<MotionClaim>> claim(MotionClaim::Holder holder);
+    // The plan in the form that keeps clear of the zones however the link times it (guard_plan).
+    Result<motion::MotionPlan> guarded(motion::MotionPlan plan) const;
+    Result<arm::ServoTarget> clear_ramp(arm::ServoTarget ramp, const ContinuousJogRequest& request) const;
     boost::asio::awaitable<Status> run_claimed(std::shared_ptr<MotionClaim> claim, motion::MotionPlan plan);
     void arm_deadman();
     boost::asio::awaitable<void> deadman_expired();
@@ -96,6 +110,7 @@ private:
     boost::asio::any_io_executor executor_;
     device::Device& device_;
     motion::MotionModel model_;
+    motion::KeepOut keep_out_;
     std::weak_ptr<MotionClaim> current_;
     std::shared_ptr<MotionClaim> jog_;  // held while a continuous jog runs
     boost::asio::steady_timer deadman_;

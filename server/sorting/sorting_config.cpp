@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/config_file.hpp"
+#include "sorting/keep_out_section.hpp"
 
 namespace armd::sorting {
 
@@ -14,7 +15,9 @@ Result<SortingConfig> parse_sorting_config(const nlohmann::json& document, const
     auto settings = parse_sorting_settings(document.contains("sorting") ? document.at("sorting")
                                                                         : nlohmann::json::object());
     if (!settings) return settings.error();
-    return SortingConfig{*poses, *settings};
+    auto keep_out = parse_keep_out(document, arm.geometry);
+    if (!keep_out) return keep_out.error();
+    return SortingConfig{*poses, *settings, *keep_out};
 }
 
 Result<SortingConfig> load_sorting_config(const std::filesystem::path& file, const arm::ArmConfig& arm) {

@@ -1,14 +1,16 @@
-#include <cmath>
 #include "sorting/sorting_service.hpp"
 
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/detached.hpp>
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "arm/kinematics.hpp"
 #include "common/log.hpp"
 #include "sorting/baseline_calibration.hpp"
 #include "sorting/job_runner.hpp"
+#include "sorting/keep_out_section.hpp"
 
 namespace armd::sorting {
 namespace {
@@ -36,7 +38,7 @@ SortingService::SortingService(boost::asio::any_io_executor executor, device::De
       sensor_(std::move(sensor)),
       config_(std::move(config)),
       config_file_(std::move(config_file)),
-      motion_(executor_, device, model_) {}
+      motion_(executor_, device, model_, config_.keep_out) {}
 
 SortingService::~SortingService() {
     if (job_) job_->abort(make_error("interrupted", "the service shut down"));
@@ -76,9 +78,35 @@ std::optional<JobSnapshot> SortingService::current_job() const {
     return last_;
 }
 
+namespace {
+
+// The taught poses a mode goes to, checked when it starts: a zone drawn over a bin refuses the
+// job at once rather than with an object in the jaws. The paths between them are checked as each
+// cycle plans them.
+Status poses_clear(const SortingConfig& config, const arm::Geometry& geometry, SortMode mode) {
+    const auto& p = config.poses;
+    std::vector<std::pair<const char*, const TaughtPose*>> poses = {{"measure", &p.measure}};
+    switch (mode) {
+        case SortMode::bucket: poses.push_back({"bucket", &p.bucket}); break;
+        case SortMode::by_bucket: poses.insert(poses.end(), {{"bucket_left", &p.bucket_left}, {"bucket_right", &p.bucket_right}}); break;
+        case SortMode::by_area: poses.insert(poses.end(), {{"area_short", &p.area_short.slot0}, {"area_tall", &p.area_tall.slot0}}); break;
+    }
+    for (const auto& [name, pose] : poses) {
+        if (auto clear = motion::check_pose(geometry, config.keep_out, pose->q); !clear) {
+            Error refused = clear.error();
+            refused.message = "the " + std::string(name) + " pose: " + refused.message;
+            return refused;
+        }
+    }
+    return Ok{};
+}
+
+}  // namespace
+
 Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
     if (busy()) return make_error("job_running", "a job is running: stop or abort it first");
     if (auto valid = validate(params); !valid) return valid.error();
+    if (auto clear = poses_clear(config_, model_.arm.geometry, params.mode); !clear) return clear.error();
     if (auto fault = device_fault(device_.state())) return *fault;
     auto claim = motion_.claim_for_job();
     if (!claim) return claim.error();
@@ -203,6 +231,38 @@ Result<TaughtPose> SortingService::teach_pose(std::string_view name) {
     config_ = std::move(updated);
     log::info("sorting.pose_taught", {{"pose", std::string(name)}});
     return taught;
+}
+
+Status SortingService::change_keep_out(motion::KeepOut keep_out) {
+    if (busy()) return make_error("job_running", "keep-out zones cannot change while a job runs");
+    motion::KeepOut before = motion_.keep_out();
+    if (auto set = motion_.set_keep_out(keep_out); !set) return set;
+    if (auto saved = save_keep_out(config_file_, keep_out); !saved) {
+        (void)motion_.set_keep_out(std::move(before));
+        return saved;
+    }
+    config_.keep_out = std::move(keep_out);
+    return Ok{};
+}
+
+Status SortingService::put_zone(motion::KeepOutZone zone) {
+    motion::KeepOut updated = motion_.keep_out();
+    auto same = std::ranges::find(updated.zones, zone.name, &motion::KeepOutZone::name);
+    const std::string name = zone.name;
+    if (same != updated.zones.end()) *same = std::move(zone);
+    else updated.zones.push_back(std::move(zone));
+    if (auto changed = change_keep_out(std::move(updated)); !changed) return changed;
+    log::info("sorting.keep_out_zone_set", {{"zone", name}});
+    return Ok{};
+}
+
+Status SortingService::remove_zone(std::string_view name) {
+    motion::KeepOut updated = motion_.keep_out();
+    if (std::erase_if(updated.zones, [&](const auto& zone) { return zone.name == name; }) == 0)
+        return make_error("unknown_zone", "no keep-out zone is called " + std::string(name));
+    if (auto changed = change_keep_out(std::move(updated)); !changed) return changed;
+    log::info("sorting.keep_out_zone_removed", {{"zone", std::string(name)}});
+    return Ok{};
 }
 
 awaitable<Result<double>> SortingService::calibrate_baseline() {

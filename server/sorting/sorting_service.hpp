@@ -85,6 +85,14 @@ public:
     boost::asio::awaitable<Result<SweepResult>> sweep_sensor(
         std::vector<SweepStop> stops, std::function<void(const sensor::SweepPoint&, std::size_t index, std::size_t total)> on_point);
 
+    // Adds the zone, or replaces the one of its name; removes the named one. Each is in effect
+    // at once and saved into the config's keep_out section. Error codes: set_keep_out's
+    // ("job_running", "motion_running", "invalid_keep_out", "zone_occupied"), "unknown_zone"
+    // (404), the config file's.
+    Status put_zone(motion::KeepOutZone zone);
+    Status remove_zone(std::string_view name);
+    const motion::KeepOut& keep_out() const { return motion_.keep_out(); }
+
     const SortingConfig& config() const { return config_; }
     const motion::MotionModel& model() const { return model_; }
     MotionExecutor& motion() { return motion_; }
@@ -94,6 +102,7 @@ public:
 
 private:
     void on_transition(const JobSnapshot& snapshot);
+    Status change_keep_out(motion::KeepOut keep_out);
 
     boost::asio::any_io_executor executor_;
     device::Device& device_;

@@ -8,6 +8,7 @@ add_executable(armd_app_tests
     routes_test.cpp
     auth_test.cpp
     motion_test.cpp
+    keep_out_test.cpp
     job_test.cpp
     reconnect_test.cpp
     token_test.cpp

@@ -8,10 +8,14 @@ namespace {
 
 using nlohmann::json;
 
-// Angles to check each joint at, the others upright: spread over its range, clear of the table.
+// Angles to check each joint at, spread over its range, and the pose of the others meanwhile:
+// upright, except where the joint's range would bring the hand down to the table (the shoulder
+// at 50° with the forearm level puts the grip point at the table; the elbow at -150° with the
+// upper arm upright, 22 mm under it), which armd's keep-out check rightly refuses.
 const std::vector<std::vector<double>> kCheckAngles = {
     {-80, -40, 0, 40, 80}, {50, 90, 120, 160}, {-150, -110, -60, -15}, {-80, -40, 0, 40, 80}, {-80, -40, 0, 40, 80}};
-const std::vector<double> kUpright = {0, 90, -90, 0, 0};
+const std::vector<std::vector<double>> kOthers = {
+    {0, 90, -90, 0, 0}, {0, 90, -45, 0, 0}, {0, 130, -90, 0, 0}, {0, 90, -90, 0, 0}, {0, 90, -90, 0, 0}};
 
 }  // namespace
 
@@ -54,7 +58,7 @@ double Operator::worst_error_deg(int joint) {
     const auto reach = server_.get("/api/calibration/servos").json()["joints"][static_cast<std::size_t>(joint)]["reach_deg"];
     for (double angle : kCheckAngles[static_cast<std::size_t>(joint)]) {
         angle = std::clamp(angle, reach[0].get<double>() + 0.5, reach[1].get<double>() - 0.5);
-        std::vector<double> pose = kUpright;
+        std::vector<double> pose = kOthers[static_cast<std::size_t>(joint)];
         pose[static_cast<std::size_t>(joint)] = angle;
         move_to(pose);
         worst = std::max(worst, std::abs(true_deg(joint) - angle));

@@ -1,5 +1,6 @@
 add_executable(armd_motion_tests
     cartesian_path_test.cpp
+    keep_out_test.cpp
     motion_support.cpp
     pick_place_test.cpp
     power_schedule_test.cpp

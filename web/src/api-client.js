@@ -5,11 +5,13 @@ import { loadToken } from './token-store.js';
 import { readErrorBody } from './contract.js';
 
 export class ApiError extends Error {
-  constructor(status, code, message, field = null) {
+  // `refused`: what a keep_out refusal names, {zone, link}; null otherwise.
+  constructor(status, code, message, field = null, refused = null) {
     super(message);
     this.status = status;
     this.code = code;
     this.field = field;
+    this.refused = refused;
   }
 }
 
@@ -50,7 +52,8 @@ async function errorFrom(response, where) {
     return new ApiError(response.status, `http_${response.status}`, response.statusText || `HTTP ${response.status}`);
   }
   const error = readErrorBody(parsed, where);
-  return new ApiError(response.status, error.code ?? `http_${response.status}`, error.message ?? `HTTP ${response.status}`, error.field);
+  const refused = error.zone ? { zone: error.zone, link: error.link } : null;
+  return new ApiError(response.status, error.code ?? `http_${response.status}`, error.message ?? `HTTP ${response.status}`, error.field, refused);
 }
 
 async function send(method, path, { body, query } = {}) {

@@ -1,6 +1,7 @@
 // The 3D arm (three.js): the D-H chain from /api/arm/model drawn as links and joints on the
-// table with its sorting area, bins and areas, following the live joint angles, with a marker
-// where a Cartesian target is. It renders only when something changes, to spare the CPU.
+// table with its sorting area, bins and areas and the keep-out zones, following the live joint
+// angles, with a marker where a Cartesian target is. It renders only when something changes, to
+// spare the CPU.
 import {
   WebGLRenderer, Scene, PerspectiveCamera, Object3D, Mesh, Group, Color, Vector3,
   AmbientLight, DirectionalLight, MeshStandardMaterial, MeshBasicMaterial, LineBasicMaterial,
@@ -17,7 +18,7 @@ import { showError } from './notices.js';
 
 const DEG = Math.PI / 180;
 const LINK_RADIUS_MM = 9;
-const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020 };
+const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020, keepOut: 0xe04848 };
 
 let renderer; let scene; let camera; let controls;
 let armRoot = null;
@@ -27,6 +28,7 @@ let fingers = [];
 let tableGroup = null;
 let targetMarker = null;
 let ghost = null;  // the reference pose's arm, drawn see-through
+let zoneGroup = null;
 let renderQueued = false;
 
 function requestRender() {
@@ -173,22 +175,45 @@ function showLegend(model) {
   if (model?.sortingArea) items.push(el('li', {}, swatch(COLOURS.sorting), 'sorting area'));
   for (const bin of model?.bins ?? []) items.push(el('li', {}, swatch(COLOURS.bin), `bin: ${bin.name}`));
   for (const area of model?.areas ?? []) items.push(el('li', {}, swatch(COLOURS.area), `area: ${area.name}`));
+  if (store.get('keepOut')?.zones.length) items.push(el('li', {}, swatch(COLOURS.keepOut), 'keep-out zone (solid: it refused the last move)'));
   items.push(el('li', {}, swatch(COLOURS.reachable), 'Cartesian target (red when unreachable)'));
   $('#arm-legend').replaceChildren(...items);
+}
+
+// Each zone a see-through red box with its edges; the one that refused the last move more solid.
+function showZones() {
+  if (!scene) return;
+  if (zoneGroup) scene.remove(zoneGroup);
+  zoneGroup = new Group();
+  const refused = store.get('keepOutRefusal')?.zone;
+  for (const zone of store.get('keepOut')?.zones ?? []) {
+    const size = zone.max_mm.map((max, i) => max - zone.min_mm[i]);
+    const box = new BoxGeometry(...size);
+    const mark = new Group();
+    mark.add(new LineSegments(new EdgesGeometry(box), new LineBasicMaterial({ color: COLOURS.keepOut })));
+    mark.add(new Mesh(box, new MeshBasicMaterial({ color: COLOURS.keepOut, transparent: true, opacity: zone.name === refused ? 0.6 : 0.22, depthWrite: false })));
+    mark.position.set(...zone.min_mm.map((min, i) => min + size[i] / 2));
+    mark.name = `keep-out ${zone.name}`;
+    zoneGroup.add(mark);
+  }
+  scene.add(zoneGroup);
+  showLegend(store.get('model'));
+  requestRender();
 }
 
 function showTarget(target) {
   if (targetMarker) scene.remove(targetMarker);
   targetMarker = null;
   if (!target || target.x_mm === null || target.x_mm === undefined) return requestRender();
-  const colour = target.reachable === null ? COLOURS.pending : target.reachable ? COLOURS.reachable : COLOURS.unreachable;
+  const colour = target.reachable === null ? COLOURS.pending : target.reachable ? COLOURS.reachable : target.blockedBy ? COLOURS.keepOut : COLOURS.unreachable;
   targetMarker = new Group();
   targetMarker.add(new Mesh(new SphereGeometry(10, 16, 12), new MeshBasicMaterial({ color: colour })));
   const drop = new BufferGeometry().setFromPoints([new Vector3(0, 0, 0), new Vector3(0, 0, -(target.z_mm ?? 0))]);
   targetMarker.add(new Line(drop, new LineBasicMaterial({ color: colour })));
   targetMarker.position.set(target.x_mm, target.y_mm ?? 0, target.z_mm ?? 0);
   scene.add(targetMarker);
-  $('#arm-target').textContent = `target x ${fmt(target.x_mm, 0)} · y ${fmt(target.y_mm, 0)} · z ${fmt(target.z_mm, 0)} mm${target.reachable === false ? ' — unreachable' : ''}`;
+  const refusal = target.blockedBy ? ` — refused: keep-out zone “${target.blockedBy}”` : target.reachable === false ? ' — unreachable' : '';
+  $('#arm-target').textContent = `target x ${fmt(target.x_mm, 0)} · y ${fmt(target.y_mm, 0)} · z ${fmt(target.z_mm, 0)} mm${refusal}`;
   requestRender();
 }
 
@@ -228,6 +253,7 @@ function applyModel(model) {
   chain = chainFromModel(model);
   buildArm();
   buildTable(model);
+  showZones();
   showJoints();
   showTarget(store.get('target'));
 }
@@ -252,4 +278,6 @@ export function mountArmView() {
   for (const key of ['joints', 'gripper', 'pose']) store.on(key, showJoints);
   store.on('target', showTarget);
   store.on('referencePose', showReference);
+  store.on('keepOut', showZones);
+  store.on('keepOutRefusal', showZones);
 }

@@ -19,8 +19,10 @@ function showReason(error) {
   reason.hidden = !error;
 }
 
-function markTarget(target, reachable) {
-  store.set('target', { ...target, reachable });
+// reachable: null while the server is asked; a target refused for a keep-out zone is within
+// reach but blocked, and names the zone.
+function markTarget(target, reachable, error = null) {
+  store.set('target', { ...target, reachable, blockedBy: error?.refused?.zone ?? null });
 }
 
 async function jogAxis(axis, direction) {
@@ -31,7 +33,7 @@ async function jogAxis(axis, direction) {
   target[axis.pose] = (target[axis.pose] ?? 0) + step;
   const { error } = await commandWithReason('Cartesian jog', 'POST', '/api/jog/cartesian', body);
   showReason(error);
-  markTarget(target, !error);
+  markTarget(target, !error, error);
 }
 
 async function moveToPose(event) {
@@ -45,7 +47,7 @@ async function moveToPose(event) {
   markTarget(target, null);
   const { error } = await commandWithReason('Move to pose', 'POST', '/api/move/pose', target);
   showReason(error);
-  markTarget(target, !error);
+  markTarget(target, !error, error);
 }
 
 function axisRow(axis) {

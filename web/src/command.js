@@ -3,12 +3,19 @@
 import * as api from './api-client.js';
 import { noteLeaseRefusal } from './lease.js';
 import { showError } from './notices.js';
+import * as store from './store.js';
+
+// A move refused for a keep-out zone: the 3D view and the zones panel mark the zone it named.
+function noteRefusal(error) {
+  if (error?.refused) store.set('keepOutRefusal', { ...error.refused, message: error.message });
+}
 
 export async function command(label, method, path, body) {
   try {
     return (await api.request(method, path, { body })) ?? {};
   } catch (error) {
     noteLeaseRefusal(error);
+    noteRefusal(error);
     showError(label, error);
     return null;
   }
@@ -20,6 +27,7 @@ export async function commandWithReason(label, method, path, body) {
     return { answer: (await api.request(method, path, { body })) ?? {}, error: null };
   } catch (error) {
     noteLeaseRefusal(error);
+    noteRefusal(error);
     showError(label, error);
     return { answer: null, error };
   }

@@ -99,7 +99,10 @@ const SHAPES = {
   baseline: { baseline_mm: 'number' },
   modes: { modes: 'array' },
   mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
-  error: { code: 'string', message: 'string', field: 'string|absent' },
+  error: { code: 'string', message: 'string', field: 'string|absent', zone: 'string|absent', link: 'string|absent' },
+  keepOut: { margin_mm: 'number', table: 'boolean', body_radius_mm: 'object', zones: 'array' },
+  bodyRadii: { base: 'number', upper_arm: 'number', forearm: 'number', hand: 'number' },
+  keepOutZone: { name: 'string', min_mm: 'array', max_mm: 'array' },
   firmware: { shipped: 'object|null', shipped_error: 'string|null', board: 'object|null', flash: 'object' },
   shippedImage: { version: 'string|null', bytes: 'integer' },
   boardFirmware: { version: 'string' },
@@ -283,6 +286,26 @@ export function readModes(raw, where = 'GET /api/modes') {
 
 export function readBaseline(raw, where = 'POST /api/calibration/baseline') {
   return read(raw, where, SHAPES.baseline).baseline_mm;
+}
+
+// GET /api/keep-out and the answers of its changes: the margin, whether the table counts, the
+// body's radii and every zone, its corners as [x, y, z] in mm.
+export function readKeepOut(raw, where = 'GET /api/keep-out') {
+  const keepOut = read(raw, where, SHAPES.keepOut);
+  const corner = (value, at) => {
+    if (Array.isArray(value) && value.length === 3 && value.every(KINDS.number)) return value;
+    reportViolation(at, `expected [x, y, z] in mm, got ${shown(value)}`);
+    return null;
+  };
+  return {
+    margin_mm: keepOut.margin_mm,
+    table: keepOut.table === true,
+    body: keepOut.body_radius_mm && read(keepOut.body_radius_mm, `${where}.body_radius_mm`, SHAPES.bodyRadii),
+    zones: list(keepOut.zones ?? [], `${where}.zones`).map((raw, i) => {
+      const zone = read(raw, `${where}.zones[${i}]`, SHAPES.keepOutZone);
+      return { name: zone.name, min_mm: corner(zone.min_mm, `${where}.zones[${i}].min_mm`), max_mm: corner(zone.max_mm, `${where}.zones[${i}].max_mm`) };
+    }).filter((zone) => zone.name && zone.min_mm && zone.max_mm),
+  };
 }
 
 // A flash (POST /api/firmware/flash, the `firmware` topic): its state, avrdude's step and how far

@@ -21,6 +21,7 @@ import { mountTeachPanel, loadPoses } from './teach-panel.js';
 import { mountFirmwarePanel, loadFirmware } from './firmware-panel.js';
 import { mountCalibrationPanel, loadCalibration } from './calibration-panel.js';
 import { mountSensorPanel, loadSensorCalibration } from './sensor-panel.js';
+import { mountKeepOutPanel, loadKeepOut } from './keep-out-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
@@ -30,6 +31,7 @@ function loadReferenceData() {
   loadFirmware();
   loadCalibration();
   loadSensorCalibration();
+  loadKeepOut();
 }
 
 // When the server comes back (or the token is corrected) the model, poses and history may have
@@ -64,6 +66,7 @@ function start() {
   mountTeachPanel();
   mountCalibrationPanel();
   mountSensorPanel();
+  mountKeepOutPanel();
   mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
@@ -77,6 +80,7 @@ function start() {
   loadFirmware();
   loadCalibration();
   loadSensorCalibration();
+  loadKeepOut();
   reloadWhenBack();
 }
 
