@@ -34,20 +34,6 @@ ArmState at(const MotionModel& m, const Eigen::Vector3d& p, const ArmState& near
     return ArmState{must(q, "pose"), width};
 }
 
-// Peak of the planned draw: the draw only rises where a step starts.
-int peak_ma(const MotionModel& m, const MotionPlan& plan) {
-    int peak = 0;
-    for (const auto& at_step : plan.steps) {
-        int draw = 0;
-        for (const auto& s : plan.steps) {
-            if (s.start_s > at_step.start_s + 1e-9 || s.finish_s <= at_step.start_s + 1e-9) continue;
-            for (const auto& t : s.targets) draw += m.channels[static_cast<std::size_t>(t.channel)].current_ma;
-        }
-        peak = std::max(peak, draw);
-    }
-    return peak;
-}
-
 struct Leg {
     const char* name;
     ArmState to;
@@ -105,7 +91,7 @@ int main(int argc, char** argv) {
     const double first_s = must(armd::motion::plan_joint_move(model, start, measure), "start").duration_s();
     std::printf("\nstart -> measure pose (once, power-aware): %.3f s\n\n", first_s);
     std::printf("cycle time   power-aware   %.3f s  (%zu steps, planned peak %d mA)\n", aware_s,
-                cycle.steps.size(), peak_ma(model, cycle));
+                cycle.steps.size(), armd::motion::peak_draw_ma(model, cycle));
     std::printf("             one-at-a-time %.3f s\n", serial_s);
     std::printf("             speed bound   %.3f s\n", bound_s);
     const bool serial_met = aware_s / serial_s <= 0.5, bound_met = aware_s / bound_s <= 1.25;

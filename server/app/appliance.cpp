@@ -147,6 +147,7 @@ Status Appliance::start() {
         // The world is the arm as built, however armd has it calibrated.
         sim_ = std::make_unique<sim::SimHost>(config_.nominal_arm, config_.nominal_sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
+        domain_.sim_current_ma = [this] { return sim_->call([](sim::Simulator& s) { return s.world().current_a() * 1000; }); };
         domain_.device_url = sim_->pty_path();
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
     }

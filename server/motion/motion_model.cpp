@@ -58,4 +58,17 @@ Result<MotionModel> make_motion_model(const arm::ArmConfig& arm, const MotionSet
     return model;
 }
 
+int peak_draw_ma(const MotionModel& model, const MotionPlan& plan) {
+    int peak = 0;
+    for (const auto& at : plan.steps) {
+        int draw = 0;
+        for (const auto& step : plan.steps) {
+            if (step.start_s > at.start_s + 1e-9 || step.finish_s <= at.start_s + 1e-9) continue;
+            for (const auto& t : step.targets) draw += model.channels[static_cast<std::size_t>(t.channel)].current_ma;
+        }
+        peak = std::max(peak, draw);
+    }
+    return peak;
+}
+
 }  // namespace armd::motion

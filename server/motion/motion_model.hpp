@@ -7,6 +7,7 @@
 #include "arm/arm_config.hpp"
 #include "arm/joint.hpp"
 #include "common/result.hpp"
+#include "motion/motion_plan.hpp"
 
 namespace armd::motion {
 
@@ -42,5 +43,9 @@ struct MotionModel {
 // Error code "invalid_settings" (margin outside (0, 1], spacing or tolerance not positive, a
 // negative budget, a servo without a speed, a speed cap below 1 µs/s).
 Result<MotionModel> make_motion_model(const arm::ArmConfig& arm, const MotionSettings& settings);
+
+// The most the plan's channels draw together, as planned (mA): the draw only rises where a step
+// starts, so it is the largest sum over the steps still running at some step's start.
+int peak_draw_ma(const MotionModel& model, const MotionPlan& plan);
 
 }  // namespace armd::motion

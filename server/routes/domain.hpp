@@ -40,8 +40,13 @@ struct Domain {
     std::string device_url;  // what the device connects to (or last connected to)
     // The table as the page draws it: sorting area, bins, placement areas.
     nlohmann::json layout = nlohmann::json::object();
-    // The simulator's ground truth; empty unless the app runs the simulator.
+    // The simulator's ground truth, and the supply current its servos draw now (mA); empty
+    // unless the app runs the simulator.
     std::function<nlohmann::json()> sim_truth;
+    std::function<double()> sim_current_ma;
+
+    // The supply's figures now, for the status and the `supply` topic (supply_json).
+    nlohmann::json supply() const;
     // Point the device at `url` (stops the old link first) or just stop the link. Error code
     // "job_running" while a job runs.
     std::function<boost::asio::awaitable<Status>(std::string url)> connect;

@@ -1,5 +1,7 @@
 #include "routes/domain_json.hpp"
 
+#include "routes/domain.hpp"
+
 #include <cmath>
 
 #include "arm/kinematics.hpp"
@@ -103,6 +105,19 @@ json ir_json(const device::IrSample& sample) {
             {"range", std::string(sensor::to_string(sample.distance.range))}};
 }
 
+json supply_json(const motion::MotionModel& model, const device::DeviceState& state, std::optional<int> planned_peak_ma,
+                 std::optional<double> measured_ma) {
+    int moving_ma = 0;
+    for (std::size_t ch = 0; ch < model.channels.size(); ++ch) {
+        if (state.moving[ch]) moving_ma += model.channels[ch].current_ma;
+    }
+    return {{"budget_ma", model.budget_ma},
+            {"moving_ma", moving_ma},
+            {"planned_peak_ma", planned_peak_ma ? json(*planned_peak_ma) : json(nullptr)},
+            // To 10 mA: the simulated servos' draw wavers, and a topic sends only what changed.
+            {"measured_ma", measured_ma ? json(std::round(*measured_ma / 10) * 10) : json(nullptr)}};
+}
+
 json latest_ir_json(const device::DeviceState& state) {
     const auto latest = state.ir.latest(1);
     return latest.empty() ? json(nullptr) : ir_json(latest.front());
@@ -197,6 +212,11 @@ json flash_json(const flash::FlashStatus& f) {
             {"finished_at", time_or_null(f.finished_at)},
             {"avrdude_ms", f.avrdude_duration ? json(f.avrdude_duration->count()) : json(nullptr)},
             {"error", error_or_null(f.error)}};
+}
+
+json Domain::supply() const {
+    return supply_json(motion, device->state(), motion_exec->planned_peak_ma(),
+                       sim_current_ma ? std::optional<double>(sim_current_ma()) : std::nullopt);
 }
 
 }  // namespace armd::routes

@@ -8,6 +8,7 @@
 #include "calibration/sensor_calibrator.hpp"
 #include "device/device_state.hpp"
 #include "flash/firmware_service.hpp"
+#include "motion/motion_model.hpp"
 #include "sorting/job.hpp"
 #include "store/records.hpp"
 
@@ -23,6 +24,10 @@ nlohmann::json pose_json(const arm::ArmConfig& arm, const device::DeviceState& s
 // joints, gripper and pose together: what a move route answers once the arm has arrived.
 nlohmann::json arm_json(const arm::ArmConfig& arm, const device::DeviceState& state);
 nlohmann::json ir_json(const device::IrSample& sample);
+// The supply: its budget, what the servos reported moving draw by the planner's figures, the
+// planned peak of the latest plan, and what the simulator measures (null on a real board).
+nlohmann::json supply_json(const motion::MotionModel& model, const device::DeviceState& state,
+                           std::optional<int> planned_peak_ma, std::optional<double> measured_ma);
 // The latest sample, or null before the first.
 nlohmann::json latest_ir_json(const device::DeviceState& state);
 

@@ -184,6 +184,14 @@ void add_poses(api::Router& r) {
                                                  {"placement", text({"drop", "slot"})}}))}}));
 }
 
+void add_supply(api::Router& r) {
+    r.add_schema("Supply",
+                 object({{"budget_ma", with_description(integer("mA"), "what the servo supply may deliver")},
+                         {"moving_ma", with_description(integer("mA"), "the servos reported moving, at their rated moving current")},
+                         {"planned_peak_ma", with_description(nullable(integer("mA")), "the planned peak of the move running now or of the last one")},
+                         {"measured_ma", with_description(nullable(number("mA")), "the simulator's measured draw; null on a real board")}}));
+}
+
 void add_keep_out(api::Router& r) {
     const json corner = with_description(array(number("mm"), 3), "[x, y, z] in base coordinates");
     r.add_schema("KeepOutZone", object({{"name", with_description(string(), "1..40 letters, digits, '_' or '-'")},
@@ -302,6 +310,7 @@ void add_domain_schemas(api::Router& router) {
     add_arm(router);
     add_poses(router);
     add_keep_out(router);
+    add_supply(router);
     add_sim(router);
     router.add_schema("Status", object({{"link", ref("Link")},
                                         {"device", ref("Device")},
@@ -310,6 +319,7 @@ void add_domain_schemas(api::Router& router) {
                                         {"pose", nullable(ref("Pose"))},
                                         {"ir", with_description(nullable(ref("IrSample")), "the latest sample")},
                                         {"job", with_description(nullable(ref("Job")), "the current or last job")},
+                                        {"supply", ref("Supply")},
                                         {"lease", ref("LeaseState")}}));
 }
 

@@ -20,6 +20,7 @@ json status_json(api::Server& server, const Domain& d) {
             {"pose", pose_json(d.arm, s)},
             {"ir", latest_ir_json(s)},
             {"job", job ? job_json(*job) : json(nullptr)},
+            {"supply", d.supply()},
             {"lease", server.lease_state()}};
 }
 

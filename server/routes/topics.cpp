@@ -32,6 +32,7 @@ constexpr TopicSpec kTopics[] = {
     {"link", api::TopicKind::event, "Link"},     {"job", api::TopicKind::event, "Job"},
     {"object", api::TopicKind::event, "SortedObject"}, {"carried_object", api::TopicKind::event, "CarriedObject"},
     {"firmware", api::TopicKind::event, "FirmwareFlash"}, {"sensor_sweep", api::TopicKind::event, "SensorSweep"},
+    {"supply", api::TopicKind::sample, "Supply"},
 };
 
 }  // namespace
@@ -50,6 +51,7 @@ Topics::Topics(api::Server& server, Domain& domain) : server_(server), d_(domain
 void Topics::bind() {
     last_link_.reset();
     last_joints_ = nullptr;
+    last_supply_ = nullptr;
     device_ = d_.device->subscribe([this](const device::DeviceState& s, const device::DeviceEvent& e) { on_device(s, e); });
     jobs_ = d_.sorting->subscribe_jobs([this](const sorting::JobSnapshot& job) {
         (void)server_.hub().publish("job", job_json(job));
@@ -83,6 +85,10 @@ void Topics::on_device(const device::DeviceState& s, const device::DeviceEvent& 
         if (joints != last_joints_) {
             (void)hub.publish("joints", joints);
             last_joints_ = std::move(joints);
+        }
+        if (json supply = d_.supply(); supply != last_supply_) {
+            (void)hub.publish("supply", supply);
+            last_supply_ = std::move(supply);
         }
     }
 }

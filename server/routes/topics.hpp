@@ -2,7 +2,8 @@
 // The WebSocket topics of docs/rest.md fed from the domain's events: `ir` (each sample),
 // `joints` (when a pulse or moving flag changes), `link` (state changes), `job` (every
 // transition), `object` (each sorted object), `carried_object` (an object found in the jaws at
-// a job's start), `firmware` (a flash's progress and outcome); `lease` is the server's own. Also the `jog_keepalive` message. bind() once:
+// a job's start), `firmware` (a flash's progress and outcome), `supply` (the supply's figures,
+// when they change); `lease` is the server's own. Also the `jog_keepalive` message. bind() once:
 // the device and the service live as long as the process.
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,7 @@ private:
     device::Subscription flash_;
     device::Subscription sweep_;
     nlohmann::json last_joints_;
+    nlohmann::json last_supply_;
     std::optional<device::LinkState> last_link_;
 };
 

@@ -60,6 +60,12 @@ Result<motion::MotionPlan> MotionExecutor::guarded(motion::MotionPlan plan) cons
     return motion::guard_plan(model_.arm, keep_out_, start, std::move(plan));
 }
 
+Result<motion::MotionPlan> MotionExecutor::guarded_to_run(motion::MotionPlan plan) {
+    auto safe = guarded(std::move(plan));
+    if (safe && !safe->steps.empty()) planned_peak_ma_ = motion::peak_draw_ma(model_, *safe);
+    return safe;
+}
+
 Result<motion::ArmState> MotionExecutor::current() const {
     const auto& s = device_.state();
     motion::ArmState state;
@@ -105,13 +111,13 @@ Result<motion::MotionPlan> MotionExecutor::first_moves(const motion::ArmState& t
 }
 
 awaitable<Result<PlanReport>> MotionExecutor::run(MotionClaim& claim, const motion::MotionPlan& plan) {
-    auto safe = guarded(plan);
+    auto safe = guarded_to_run(plan);
     if (!safe) co_return safe.error();
     co_return co_await run_plan(device_, claim.token, *safe);
 }
 
 awaitable<Status> MotionExecutor::run_claimed(std::shared_ptr<MotionClaim> claim, motion::MotionPlan plan) {
-    auto safe = guarded(std::move(plan));
+    auto safe = guarded_to_run(std::move(plan));
     if (!safe) co_return safe.error();
     auto done = co_await run_plan(device_, claim->token, *safe);
     if (!done) co_return done.error();

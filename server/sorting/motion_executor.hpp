@@ -9,6 +9,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "arm/pose.hpp"
 #include "common/result.hpp"
@@ -61,6 +62,8 @@ public:
     // where it stands, is inside a zone or too near the table).
     Status set_keep_out(motion::KeepOut keep_out);
     const motion::KeepOut& keep_out() const { return keep_out_; }
+    // The planned peak draw of the plan running now, or of the last one (mA); none yet.
+    std::optional<int> planned_peak_ma() const { return planned_peak_ma_; }
 
     // Where the arm is; error "position_unknown" while a servo is limp.
     Result<motion::ArmState> current() const;
@@ -102,6 +105,8 @@ private:
     Result<std::shared_ptr<MotionClaim>> claim(MotionClaim::Holder holder);
     // The plan in the form that keeps clear of the zones however the link times it (guard_plan).
     Result<motion::MotionPlan> guarded(motion::MotionPlan plan) const;
+    // The same, noting the planned peak of what is about to run.
+    Result<motion::MotionPlan> guarded_to_run(motion::MotionPlan plan);
     Result<arm::ServoTarget> clear_ramp(arm::ServoTarget ramp, const ContinuousJogRequest& request) const;
     boost::asio::awaitable<Status> run_claimed(std::shared_ptr<MotionClaim> claim, motion::MotionPlan plan);
     void arm_deadman();
@@ -111,6 +116,7 @@ private:
     device::Device& device_;
     motion::MotionModel model_;
     motion::KeepOut keep_out_;
+    std::optional<int> planned_peak_ma_;
     std::weak_ptr<MotionClaim> current_;
     std::shared_ptr<MotionClaim> jog_;  // held while a continuous jog runs
     boost::asio::steady_timer deadman_;

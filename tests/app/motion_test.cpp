@@ -1,4 +1,6 @@
 // Jogs, moves and the gripper against the simulated arm.
+#include <algorithm>
+
 #include "fixture.hpp"
 
 namespace armd::app::test {
@@ -117,6 +119,38 @@ TEST_F(Motion, GripperOpensAndCloses) {
     ASSERT_EQ(post("/api/gripper", {{"opening_mm", 20}}).status, 200);
     EXPECT_NEAR(server().get("/api/status").json()["gripper"]["opening_mm"].get<double>(), 20, 0.5);
     EXPECT_EQ(post("/api/gripper", {{"action", "wave"}}).status, 400);
+}
+
+// The supply's figures: the budget, what the simulator measures while the servos turn, what the
+// planner reckons for those reported moving, and the planned peak of the move, within the budget.
+TEST_F(Motion, TheSupplyTopicFollowsAMoveWithItsPlannedPeak) {
+    home();
+    WebSocket ws;
+    ASSERT_TRUE(ws.connect(server().port(), server().origin()));
+    ws.send({{"type", "auth"}, {"token", server().token()}});
+    ASSERT_TRUE(ws.read_topic("auth_ok"));
+    ws.send({{"type", "subscribe"}, {"topics", {"supply"}}});
+    const auto status = server().get("/api/status").json()["supply"];
+    EXPECT_EQ(status["budget_ma"], 2250);
+    EXPECT_TRUE(status["planned_peak_ma"].is_number()) << "home() was planned";
+    ASSERT_EQ(post("/api/move/joints", {{"angles_deg", {60, 120, -60, 30, 0}}, {"gripper_mm", 10}}).status, 200);
+    double most_measured = 0;
+    int most_moving = 0;
+    for (int i = 0; i < 200; ++i) {
+        const auto message = ws.read_topic("supply", std::chrono::seconds(2));
+        if (!message) break;
+        const auto& supply = (*message)["data"];
+        most_measured = std::max(most_measured, supply["measured_ma"].get<double>());
+        most_moving = std::max(most_moving, supply["moving_ma"].get<int>());
+        if (most_measured > 0 && most_moving > 0 && supply["moving_ma"] == 0) break;
+    }
+    EXPECT_GT(most_measured, 100) << "the simulated servos drew current while they turned";
+    EXPECT_GT(most_moving, 0);
+    const auto after = server().get("/api/status").json()["supply"];
+    const int peak = after["planned_peak_ma"].get<int>();
+    EXPECT_GT(peak, 0);
+    EXPECT_LE(peak, after["budget_ma"].get<int>());
+    EXPECT_GE(peak, most_moving) << "what was reported moving never drew more than the plan allowed";
 }
 
 }  // namespace

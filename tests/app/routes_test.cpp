@@ -13,7 +13,7 @@ class Routes : public ServeSuite {};
 
 TEST_F(Routes, StatusCarriesEveryPartThePageReads) {
     const auto status = server().get("/api/status").json();
-    for (const char* key : {"link", "device", "joints", "gripper", "pose", "ir", "job", "lease"})
+    for (const char* key : {"link", "device", "joints", "gripper", "pose", "ir", "job", "lease", "supply"})
         EXPECT_TRUE(status.contains(key)) << key;
     EXPECT_EQ(status["link"]["state"], "ready");
     ASSERT_EQ(status["joints"].size(), 5u);

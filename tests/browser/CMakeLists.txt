@@ -37,6 +37,16 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         TIMEOUT 240
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
 
+    # The paper's analysis on the page: torques, payload, supply and workspace, live.
+    add_test(NAME browser.analysis
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/analysis.test.mjs)
+    set_tests_properties(browser.analysis PROPERTIES
+        LABELS browser
+        RUN_SERIAL TRUE
+        FIXTURES_REQUIRED armd_web
+        TIMEOUT 240
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+
     # Keep-out zones from the page: drawn, saved, a move into one refused and marked.
     add_test(NAME browser.keep-out
              COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/keep-out.test.mjs)

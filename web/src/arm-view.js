@@ -6,19 +6,19 @@ import {
   WebGLRenderer, Scene, PerspectiveCamera, Object3D, Mesh, Group, Color, Vector3,
   AmbientLight, DirectionalLight, MeshStandardMaterial, MeshBasicMaterial, LineBasicMaterial,
   CylinderGeometry, SphereGeometry, BoxGeometry, PlaneGeometry, CircleGeometry, EdgesGeometry,
-  LineSegments, BufferGeometry, Line, GridHelper,
+  LineSegments, BufferGeometry, Line, GridHelper, LatheGeometry, Vector2, DoubleSide,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { $, el, fmt } from './dom.js';
 import * as store from './store.js';
-import { JOINTS, readArmModel } from './contract.js';
+import { JOINTS, readArmModel, readWorkspace } from './contract.js';
 import { chainFromModel } from './arm-kinematics.js';
 import * as api from './api-client.js';
 import { showError } from './notices.js';
 
 const DEG = Math.PI / 180;
 const LINK_RADIUS_MM = 9;
-const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020, keepOut: 0xe04848 };
+const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020, keepOut: 0xe04848, workspace: 0x3fbf9f };
 
 let renderer; let scene; let camera; let controls;
 let armRoot = null;
@@ -29,6 +29,7 @@ let tableGroup = null;
 let targetMarker = null;
 let ghost = null;  // the reference pose's arm, drawn see-through
 let zoneGroup = null;
+let envelope = null;  // the workspace's envelope, revolved over the base's range
 let renderQueued = false;
 
 function requestRender() {
@@ -175,6 +176,7 @@ function showLegend(model) {
   if (model?.sortingArea) items.push(el('li', {}, swatch(COLOURS.sorting), 'sorting area'));
   for (const bin of model?.bins ?? []) items.push(el('li', {}, swatch(COLOURS.bin), `bin: ${bin.name}`));
   for (const area of model?.areas ?? []) items.push(el('li', {}, swatch(COLOURS.area), `area: ${area.name}`));
+  if (envelope?.visible) items.push(el('li', {}, swatch(COLOURS.workspace), 'workspace envelope'));
   if (store.get('keepOut')?.zones.length) items.push(el('li', {}, swatch(COLOURS.keepOut), 'keep-out zone (solid: it refused the last move)'));
   items.push(el('li', {}, swatch(COLOURS.reachable), 'Cartesian target (red when unreachable)'));
   $('#arm-legend').replaceChildren(...items);
@@ -201,6 +203,41 @@ function showZones() {
   requestRender();
 }
 
+// Whether a point (mm) lies in the envelope: within the base's range, and between the radii the
+// grip point reaches in its band of height.
+function inWorkspace(point) {
+  const workspace = store.get('workspace');
+  const base = store.get('model')?.limits?.[0];
+  if (!workspace || !base) return null;
+  const angle = Math.atan2(point.y_mm ?? 0, point.x_mm) / DEG;
+  if (angle < base.min_deg - 1e-6 || angle > base.max_deg + 1e-6) return false;
+  const radius = Math.hypot(point.x_mm, point.y_mm ?? 0);
+  return workspace.bands.some((band) => point.z_mm >= band.z_min_mm && point.z_mm <= band.z_max_mm && radius >= band.radius_min_mm && radius <= band.radius_max_mm);
+}
+
+// The envelope's profile (outer radii up, inner radii down) turned about the base axis over the
+// base's range. The lathe turns about its y axis from -y towards +x once laid on the table.
+function showWorkspace() {
+  if (!scene) return;
+  if (envelope) scene.remove(envelope);
+  envelope = null;
+  const workspace = store.get('workspace');
+  const base = store.get('model')?.limits?.[0];
+  if (workspace?.bands.length && base) {
+    const bands = [...workspace.bands].sort((a, b) => a.z_min_mm - b.z_min_mm);
+    const outer = bands.flatMap((band) => [new Vector2(band.radius_max_mm, band.z_min_mm), new Vector2(band.radius_max_mm, band.z_max_mm)]);
+    const inner = [...bands].reverse().flatMap((band) => [new Vector2(band.radius_min_mm, band.z_max_mm), new Vector2(band.radius_min_mm, band.z_min_mm)]);
+    const geometry = new LatheGeometry([...outer, ...inner, outer[0]], 48, base.min_deg * DEG + Math.PI / 2, (base.max_deg - base.min_deg) * DEG);
+    envelope = new Mesh(geometry, new MeshBasicMaterial({ color: COLOURS.workspace, transparent: true, opacity: 0.08, side: DoubleSide, depthWrite: false }));
+    envelope.rotation.x = Math.PI / 2;
+    envelope.visible = store.get('showWorkspace') !== false;
+    scene.add(envelope);
+    $('#workspace-summary').textContent = `envelope: the grip point reaches ${fmt(workspace.max_radius_mm, 0, 'mm')} from the base axis, over ${fmt(base.min_deg, 0)}…${fmt(base.max_deg, 0)}° of base`;
+  }
+  showLegend(store.get('model'));
+  requestRender();
+}
+
 function showTarget(target) {
   if (targetMarker) scene.remove(targetMarker);
   targetMarker = null;
@@ -213,7 +250,9 @@ function showTarget(target) {
   targetMarker.position.set(target.x_mm, target.y_mm ?? 0, target.z_mm ?? 0);
   scene.add(targetMarker);
   const refusal = target.blockedBy ? ` — refused: keep-out zone “${target.blockedBy}”` : target.reachable === false ? ' — unreachable' : '';
-  $('#arm-target').textContent = `target x ${fmt(target.x_mm, 0)} · y ${fmt(target.y_mm, 0)} · z ${fmt(target.z_mm, 0)} mm${refusal}`;
+  const inside = inWorkspace(target);
+  const where = inside === null ? '' : inside ? ', inside the workspace' : ', outside the workspace';
+  $('#arm-target').textContent = `target x ${fmt(target.x_mm, 0)} · y ${fmt(target.y_mm, 0)} · z ${fmt(target.z_mm, 0)} mm${where}${refusal}`;
   requestRender();
 }
 
@@ -254,6 +293,7 @@ function applyModel(model) {
   buildArm();
   buildTable(model);
   showZones();
+  showWorkspace();
   showJoints();
   showTarget(store.get('target'));
 }
@@ -261,6 +301,7 @@ function applyModel(model) {
 export async function loadArmModel() {
   try {
     store.set('model', readArmModel(await api.get('/api/arm/model')));
+    store.set('workspace', readWorkspace(await api.get('/api/arm/workspace')));
   } catch (error) {
     if (error.status !== 0) showError('Load the arm model', error);
   }
@@ -279,5 +320,11 @@ export function mountArmView() {
   store.on('target', showTarget);
   store.on('referencePose', showReference);
   store.on('keepOut', showZones);
+  store.on('workspace', showWorkspace);
+  store.on('showWorkspace', () => {
+    if (envelope) envelope.visible = store.get('showWorkspace');
+    showLegend(store.get('model'));
+    requestRender();
+  });
   store.on('keepOutRefusal', showZones);
 }

@@ -100,6 +100,11 @@ const SHAPES = {
   modes: { modes: 'array' },
   mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
   error: { code: 'string', message: 'string', field: 'string|absent', zone: 'string|absent', link: 'string|absent' },
+  supply: { budget_ma: 'integer', moving_ma: 'integer', planned_peak_ma: 'integer|null', measured_ma: 'number|null' },
+  statics: { payload_g: 'number', joints: 'array', max_payload_g: 'number|null', limiting_joint: 'string|null', overloaded: 'string|absent' },
+  staticsJoint: { name: 'string', torque_kgcm: 'number', rated_kgcm: 'number', ratio: 'number', within_rating: 'boolean' },
+  workspace: { max_radius_mm: 'number', z_min_mm: 'number', z_max_mm: 'number', envelope: 'array' },
+  envelopeBand: { z_min_mm: 'number', z_max_mm: 'number', radius_min_mm: 'number', radius_max_mm: 'number' },
   keepOut: { margin_mm: 'number', table: 'boolean', body_radius_mm: 'object', zones: 'array' },
   bodyRadii: { base: 'number', upper_arm: 'number', forearm: 'number', hand: 'number' },
   keepOutZone: { name: 'string', min_mm: 'array', max_mm: 'array' },
@@ -175,7 +180,7 @@ export function readLeaseGrant(raw, where = 'POST /api/lease') {
 }
 
 export function readStatus(raw, where = 'GET /api/status') {
-  const status = read(raw, where, { link: 'object', device: 'object', joints: 'array', gripper: 'object', pose: 'object|null', ir: 'object|null', job: 'object|null', lease: 'object' });
+  const status = read(raw, where, { link: 'object', device: 'object', joints: 'array', gripper: 'object', pose: 'object|null', ir: 'object|null', job: 'object|null', lease: 'object', supply: 'object' });
   return {
     link: status.link && readLink(status.link, `${where}.link`),
     device: status.device && readDevice(status.device, `${where}.device`),
@@ -185,6 +190,34 @@ export function readStatus(raw, where = 'GET /api/status') {
     ir: status.ir && readIr(status.ir, `${where}.ir`),
     job: status.job && readJob(status.job, `${where}.job`),
     lease: status.lease && readLease(status.lease, `${where}.lease`),
+    supply: status.supply && readSupply(status.supply, `${where}.supply`),
+  };
+}
+
+// The supply's figures (GET /api/status, the `supply` topic): mA throughout.
+export function readSupply(raw, where = 'supply') {
+  return read(raw, where, SHAPES.supply);
+}
+
+// POST /api/arm/statics: each joint's holding torque against its servo's rating, and the largest
+// payload the pose can hold (null with the reason when it is already overloaded).
+export function readStatics(raw, where = 'POST /api/arm/statics') {
+  const statics = read(raw, where, SHAPES.statics);
+  return {
+    joints: list(statics.joints ?? [], `${where}.joints`).map((joint, i) => read(joint, `${where}.joints[${i}]`, SHAPES.staticsJoint)),
+    max_payload_g: statics.max_payload_g,
+    limiting_joint: statics.limiting_joint,
+    overloaded: statics.overloaded,
+  };
+}
+
+// GET /api/arm/workspace: the reach, and the envelope as bands of height with the radii the grip
+// point reaches in each.
+export function readWorkspace(raw, where = 'GET /api/arm/workspace') {
+  const workspace = read(raw, where, SHAPES.workspace);
+  return {
+    max_radius_mm: workspace.max_radius_mm,
+    bands: list(workspace.envelope ?? [], `${where}.envelope`).map((band, i) => read(band, `${where}.envelope[${i}]`, SHAPES.envelopeBand)),
   };
 }
 

@@ -22,6 +22,7 @@ import { mountFirmwarePanel, loadFirmware } from './firmware-panel.js';
 import { mountCalibrationPanel, loadCalibration } from './calibration-panel.js';
 import { mountSensorPanel, loadSensorCalibration } from './sensor-panel.js';
 import { mountKeepOutPanel, loadKeepOut } from './keep-out-panel.js';
+import { mountAnalysisPanel } from './analysis-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
@@ -67,6 +68,7 @@ function start() {
   mountCalibrationPanel();
   mountSensorPanel();
   mountKeepOutPanel();
+  mountAnalysisPanel();
   mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
