@@ -42,6 +42,7 @@ set(ARMD_COMPONENTS
     server/app
     sim
     tests
+    clients
     bench
     fuzz)
 foreach(component IN LISTS ARMD_COMPONENTS)
