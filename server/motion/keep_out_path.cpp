@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "arm/servo_calibration.hpp"
+#include "motion/channel_pulses.hpp"
 #include "motion/group_timing.hpp"
 
 namespace armd::motion {
@@ -86,12 +87,6 @@ Result<arm::JointVector> joint_angles(const arm::ArmConfig& arm, const std::vect
         q[j] = *angle;
     }
     return q;
-}
-
-Result<arm::JointVector> angles_of(const arm::ArmConfig& arm, const BoardPulses& pulses) {
-    std::vector<ChannelTimeline> fixed;
-    for (int pulse : pulses) fixed.emplace_back(pulse);
-    return joint_angles(arm, fixed, 0.0);
 }
 
 // Clear at every configuration of the box, whatever order and timing the joints take through it:
@@ -209,19 +204,16 @@ Result<MotionPlan> guard_plan(const arm::ArmConfig& arm, const KeepOut& k, const
         if (auto clear = check_plan(arm, k, board, plan); !clear) return clear.error();
         return plan;
     }
-    auto lo = angles_of(arm, start->pulses);
-    if (!lo) return lo.error();
-    arm::JointVector hi = *lo;
+    arm::JointVector lo = commanded_angles(arm, start->pulses), hi = lo;
     BoardPulses pulses = start->pulses;
     for (const auto& step : plan.steps) {
         for (const auto& t : step.targets) pulses[static_cast<std::size_t>(t.channel)] = t.pulse_us;
-        auto q = angles_of(arm, pulses);
-        if (!q) return q.error();
-        *lo = lo->cwiseMin(*q);
-        hi = hi.cwiseMax(*q);
+        const arm::JointVector q = commanded_angles(arm, pulses);
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
     }
     int budget = kBoxBudget;
-    if (box_clear(arm.geometry, k, lever_arms(arm.geometry, k.body), *lo, hi, budget)) return plan;
+    if (box_clear(arm.geometry, k, lever_arms(arm.geometry, k.body), lo, hi, budget)) return plan;
     MotionPlan waves = in_waves(plan, start->pulses);
     if (auto clear = check_plan(arm, k, board, waves); !clear) return clear.error();
     return waves;

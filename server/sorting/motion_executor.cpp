@@ -54,14 +54,10 @@ Status MotionExecutor::set_keep_out(motion::KeepOut keep_out) {
     return Ok{};
 }
 
-Result<motion::MotionPlan> MotionExecutor::guarded(motion::MotionPlan plan) const {
+Result<motion::MotionPlan> MotionExecutor::guarded_to_run(motion::MotionPlan plan) {
     motion::BoardPulses start{};
     for (std::size_t ch = 0; ch < start.size(); ++ch) start[ch] = device_.state().pulses_us[ch];
-    return motion::guard_plan(model_.arm, keep_out_, start, std::move(plan));
-}
-
-Result<motion::MotionPlan> MotionExecutor::guarded_to_run(motion::MotionPlan plan) {
-    auto safe = guarded(std::move(plan));
+    auto safe = motion::guard_plan(model_.arm, keep_out_, start, std::move(plan));
     if (safe && !safe->steps.empty()) planned_peak_ma_ = motion::peak_draw_ma(model_, *safe);
     return safe;
 }

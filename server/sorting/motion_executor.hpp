@@ -103,9 +103,8 @@ public:
 
 private:
     Result<std::shared_ptr<MotionClaim>> claim(MotionClaim::Holder holder);
-    // The plan in the form that keeps clear of the zones however the link times it (guard_plan).
-    Result<motion::MotionPlan> guarded(motion::MotionPlan plan) const;
-    // The same, noting the planned peak of what is about to run.
+    // The plan in the form that keeps clear of the zones however the link times it (guard_plan),
+    // its planned peak noted for the supply's figures.
     Result<motion::MotionPlan> guarded_to_run(motion::MotionPlan plan);
     Result<arm::ServoTarget> clear_ramp(arm::ServoTarget ramp, const ContinuousJogRequest& request) const;
     boost::asio::awaitable<Status> run_claimed(std::shared_ptr<MotionClaim> claim, motion::MotionPlan plan);
