@@ -37,6 +37,7 @@ set(ARMD_COMPONENTS
     server/store
     server/sorting
     server/calibration
+    server/programs
     server/routes
     server/api
     server/app

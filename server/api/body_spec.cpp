@@ -66,6 +66,9 @@ Status check_type(const Field& field, const json& value) {
             if (!value.is_boolean()) return refuse(field, "must be true or false");
             return Ok{};
         case FieldType::numbers: return check_numbers(field, value);
+        case FieldType::document:
+            if (!value.is_array() && !value.is_object()) return refuse(field, "must be a JSON array or object");
+            return Ok{};
     }
     return Ok{};
 }
@@ -87,6 +90,7 @@ const char* type_name(FieldType type) {
         case FieldType::string: return "string";
         case FieldType::boolean: return "boolean";
         case FieldType::numbers: return "array";
+        case FieldType::document: return "object";
     }
     return "string";
 }
@@ -99,6 +103,11 @@ void add_range(json& schema, const Field& field) {
 }  // namespace
 
 json field_schema(const Field& field) {
+    if (field.type == FieldType::document) {
+        json schema = field.schema;
+        if (!field.description.empty()) schema["description"] = field.description;
+        return schema;
+    }
     json schema = {{"type", type_name(field.type)}};
     if (field.type == FieldType::numbers) {
         json items = {{"type", "number"}};
@@ -192,6 +201,17 @@ std::optional<std::string> Body::optional_string(std::string_view name) const {
 std::vector<double> Body::numbers(std::string_view name) const {
     const json* value = member(name);
     return value ? value->get<std::vector<double>>() : std::vector<double>{};
+}
+
+std::optional<bool> Body::optional_boolean(std::string_view name) const {
+    const json* value = member(name);
+    return value ? std::optional<bool>(value->get<bool>()) : std::nullopt;
+}
+
+const json& Body::document(std::string_view name) const {
+    static const json absent = nullptr;
+    const json* value = member(name);
+    return value ? *value : absent;
 }
 
 }  // namespace armd::api

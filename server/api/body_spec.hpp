@@ -22,7 +22,9 @@
 
 namespace armd::api {
 
-enum class FieldType { number, integer, string, boolean, numbers };
+// document: a nested JSON value whose shape `schema` gives to the OpenAPI document and the
+// domain's own parser checks in the handler, naming the path of what it refuses.
+enum class FieldType { number, integer, string, boolean, numbers, document };
 
 struct Field {
     std::string name;
@@ -35,6 +37,7 @@ struct Field {
     std::size_t count = 0;               // numbers: exactly this many
     std::string unit = {};
     std::string description = {};
+    nlohmann::json schema = nullptr;     // document: its schema
 };
 
 struct BodySpec;
@@ -52,6 +55,9 @@ public:
     std::string string(std::string_view name) const;
     std::optional<std::string> optional_string(std::string_view name) const;
     std::vector<double> numbers(std::string_view name) const;
+    std::optional<bool> optional_boolean(std::string_view name) const;
+    // A document field as given; null when absent.
+    const nlohmann::json& document(std::string_view name) const;
 
 private:
     const nlohmann::json* member(std::string_view name) const;

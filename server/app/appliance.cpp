@@ -69,6 +69,9 @@ Result<store::Store> open_store(const std::filesystem::path& db) {
     auto interrupted = store->mark_running_jobs_interrupted();
     if (!interrupted) return interrupted.error();
     if (*interrupted > 0) log::warn("store.interrupted_jobs", {{"count", static_cast<long long>(*interrupted)}});
+    auto runs = store::mark_running_program_runs_interrupted(store->database());
+    if (!runs) return runs.error();
+    if (*runs > 0) log::warn("store.interrupted_program_runs", {{"count", static_cast<long long>(*runs)}});
     return store;
 }
 
@@ -119,6 +122,8 @@ Appliance::Appliance(boost::asio::io_context& io, const ServeOptions& options, A
     domain_.sorting = sorting_.get();
     domain_.device_url = options.device_url.value_or("");
     domain_.motion_exec = &sorting_->motion();
+    programs_ = std::make_unique<programs::ProgramService>(io_.get_executor(), *sorting_);
+    domain_.programs = programs_.get();
     firmware_ = std::make_unique<flash::FirmwareService>(
         io_.get_executor(), *device_, options_.firmware_hex,
         flash::LinkHooks{.release_link = [this] { return release_link("released for a firmware flash"); },

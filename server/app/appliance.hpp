@@ -58,6 +58,7 @@ private:
     // replaces the device's link, and taught poses and the baseline stay as the operator left them.
     std::unique_ptr<device::Device> device_;
     std::unique_ptr<sorting::SortingService> sorting_;
+    std::unique_ptr<programs::ProgramService> programs_;
     std::unique_ptr<flash::FirmwareService> firmware_;
     std::unique_ptr<calibration::ServoCalibrator> calibrator_;
     std::unique_ptr<calibration::SensorCalibrator> sensor_calibrator_;

@@ -34,6 +34,8 @@ awaitable<void> stop_job(sorting::SortingService& sorting) {
 awaitable<void> Appliance::shutdown() {
     log::info("shutdown.begin");
     co_await stop_job(*sorting_);
+    // A program's steps are short and need no putting down: it is aborted, which holds the arm.
+    if (const auto run = programs_->current(); run && !sorting::is_final(run->state)) (void)co_await programs_->abort();
     if (const auto job = domain_.sorting->current_job())
         log::info("shutdown.job", {{"id", static_cast<long long>(job->id)}, {"status", std::string(sorting::to_string(job->state))}});
     if (domain_.device->state().link == device::LinkState::ready) {

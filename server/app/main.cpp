@@ -23,6 +23,8 @@ constexpr std::array kSubcommands = {
                armd::app::run_firmware},
     Subcommand{"doctor", "check the board before a sort: port, firmware, settings, servos, sensor",
                armd::app::run_doctor},
+    Subcommand{"program", "programs in files: import, export, check and run them on a running armd",
+               armd::app::run_program},
     Subcommand{"fk", "forward kinematics: link frames and grip pose for 5 joint angles (deg)",
                armd::app::run_fk},
     Subcommand{"ik", "inverse kinematics: every solution for a grip point (mm) and pitch (deg)",

@@ -17,5 +17,6 @@ int run_serve(Args args);
 int run_token(Args args);
 int run_firmware(Args args);
 int run_doctor(Args args);
+int run_program(Args args);
 
 }  // namespace armd::app

@@ -19,6 +19,10 @@ LinkFrames link_frames(const Geometry& geometry, const JointVector& q);
 // The grip frame alone, in closed form: the same frame as link_frames(...)[5], for hot loops.
 Eigen::Isometry3d grip_frame(const Geometry& geometry, const JointVector& q);
 
+// The origins of frames 1, 2, 3 and 5 (shoulder, elbow, wrist, grip point), in closed form: the
+// points the arm's body is drawn between, for the keep-out checks' hot loops.
+std::array<Eigen::Vector3d, 4> joint_points(const Geometry& geometry, const JointVector& q);
+
 inline Pose grip_pose(const Geometry& geometry, const JointVector& q) {
     return pose_from_frame(grip_frame(geometry, q));
 }

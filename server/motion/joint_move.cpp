@@ -62,4 +62,21 @@ Result<MotionPlan> plan_joint_move(const MotionModel& model, const ArmState& fro
     return plan;
 }
 
+Result<MotionPlan> first_moves(const arm::ArmConfig& arm, const ChannelPulses& now, const ArmState& target) {
+    const auto pulses = channel_pulses(arm, target);
+    if (!pulses) return pulses.error();
+    MotionPlan plan;
+    plan.end = target;
+    int previous = -1;
+    for (int ch = 0; ch < arm::kChannelCount; ++ch) {
+        if (now[static_cast<std::size_t>(ch)] != 0) continue;
+        MotionStep step;
+        step.targets.push_back({ch, (*pulses)[static_cast<std::size_t>(ch)], 0});
+        if (previous >= 0) step.after.set(static_cast<std::size_t>(previous));
+        plan.steps.push_back(step);
+        previous = ch;
+    }
+    return plan;
+}
+
 }  // namespace armd::motion

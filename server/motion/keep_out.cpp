@@ -69,12 +69,11 @@ std::string_view to_string(Link link) {
 }
 
 std::array<Capsule, 4> body_capsules(const arm::Geometry& g, const BodyRadii& body, const arm::JointVector& q) {
-    const auto frames = arm::link_frames(g, q);
-    const auto origin = [&](int i) -> Eigen::Vector3d { return frames[static_cast<std::size_t>(i)].translation(); };
-    return {{{Link::base, Eigen::Vector3d::Zero(), origin(1), body.base_m},
-             {Link::upper_arm, origin(1), origin(2), body.upper_arm_m},
-             {Link::forearm, origin(2), origin(3), body.forearm_m},
-             {Link::hand, origin(3), origin(5), body.hand_m}}};
+    const auto p = arm::joint_points(g, q);
+    return {{{Link::base, Eigen::Vector3d::Zero(), p[0], body.base_m},
+             {Link::upper_arm, p[0], p[1], body.upper_arm_m},
+             {Link::forearm, p[1], p[2], body.forearm_m},
+             {Link::hand, p[2], p[3], body.hand_m}}};
 }
 
 // The distance to a convex set is convex along a line, so a golden-section search finds its
@@ -129,20 +128,24 @@ Clearance clearance(const arm::Geometry& g, const KeepOut& k, const arm::JointVe
     const auto capsules = body_capsules(g, k.body, q);
     Clearance worst{std::numeric_limits<double>::infinity(), Link::hand, {}};
     const auto consider = [&](double m, Link link, const std::string& zone) {
-        if (m < worst.m) worst = {m, link, zone};
+        if (m < worst.m) worst.m = m, worst.link = link, worst.zone = zone;
     };
     for (const Link link : kMovingLinks) {
         const auto& capsule = capsules[static_cast<std::size_t>(link)];
         const double reach = capsule.radius_m + k.margin_m;
         for (const auto& zone : k.zones) {
             // Farther than `enough` is all a caller needs to know: the search is spared.
-            if (!near(capsule, zone, reach + enough)) {
-                consider(enough, link, zone.name);
-                continue;
-            }
-            consider(segment_box_distance(capsule.a, capsule.b, zone.min_m, zone.max_m) - reach, link, zone.name);
+            const double m = near(capsule, zone, reach + enough)
+                                 ? segment_box_distance(capsule.a, capsule.b, zone.min_m, zone.max_m) - reach
+                                 : enough;
+            worst.zones_m = std::min(worst.zones_m, m);
+            consider(m, link, zone.name);
         }
-        if (k.table) consider(table_clearance(capsule, k, g.table_z_m), link, "table");
+        if (k.table) {
+            const double m = table_clearance(capsule, k, g.table_z_m);
+            worst.table_m = std::min(worst.table_m, m);
+            consider(m, link, "table");
+        }
     }
     return worst;
 }

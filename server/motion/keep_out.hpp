@@ -5,6 +5,7 @@
 // "Keep-out zones").
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,11 +62,14 @@ Status validate_keep_out(const arm::Geometry& geometry, const KeepOut& keep_out)
 
 // How far the body at q is from the nearest zone or the table, beyond its radius and the margin
 // (negative: it is in), with the link and the zone ("table"). Zones farther than `enough` count
-// as `enough` away: what is past it is not measured.
+// as `enough` away: what is past it is not measured. The table's own figure is kept apart as
+// well, since turning the base moves nothing nearer the table.
 struct Clearance {
     double m;
     Link link;
     std::string zone;
+    double zones_m = std::numeric_limits<double>::infinity();   // the nearest zone alone
+    double table_m = std::numeric_limits<double>::infinity();   // the table alone
 };
 Clearance clearance(const arm::Geometry& geometry, const KeepOut& keep_out, const arm::JointVector& q, double enough);
 

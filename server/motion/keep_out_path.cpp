@@ -17,7 +17,7 @@ constexpr std::size_t kWaveChannels = 4;
 constexpr int kBoxBudget = 4000;
 
 Error at_step(Error error, std::size_t step, std::size_t steps) {
-    error.message = "step " + std::to_string(step + 1) + " of " + std::to_string(steps) + ": " + error.message;
+    error.message = "group " + std::to_string(step + 1) + " of " + std::to_string(steps) + ": " + error.message;
     return error;
 }
 
@@ -90,20 +90,27 @@ Result<arm::JointVector> joint_angles(const arm::ArmConfig& arm, const std::vect
 }
 
 // Clear at every configuration of the box, whatever order and timing the joints take through it:
-// the body at its centre is clear by more than any point can move within it. Split along the
-// joint that moves the arm most until that holds, or the box is as small as a sample step.
+// the body at its centre is clear by more than any point can move within it. The table is held
+// to a tighter bound than the zones, since turning the base changes no height. Split along the
+// joint that moves the arm most (for what is not yet proved) until that holds, or the box is as
+// small as a sample step.
 bool box_clear(const arm::Geometry& g, const KeepOut& k, const std::array<double, arm::kJointCount>& levers,
                const arm::JointVector& lo, const arm::JointVector& hi, int& budget) {
     if (budget-- <= 0) return false;
-    double spread = 0.0, widest = -1.0;
-    int split = 0;
+    std::array<double, arm::kJointCount> reach{};
+    double spread = 0.0;
     for (int j = 0; j < arm::kJointCount; ++j) {
-        const double reach = levers[static_cast<std::size_t>(j)] * (hi[j] - lo[j]) / 2;
-        spread += reach;
-        if (reach > widest) widest = reach, split = j;
+        reach[static_cast<std::size_t>(j)] = levers[static_cast<std::size_t>(j)] * (hi[j] - lo[j]) / 2;
+        spread += reach[static_cast<std::size_t>(j)];
     }
-    if (clearance(g, k, (lo + hi) / 2, spread).m >= spread - k.margin_m / 2) return true;
-    if (spread <= k.margin_m / 2) return false;
+    const double height_spread = spread - reach[0];
+    const Clearance c = clearance(g, k, (lo + hi) / 2, spread);
+    const bool zones_clear = c.zones_m >= spread - k.margin_m / 2;
+    const bool table_clear = c.table_m >= height_spread - k.margin_m / 2;
+    if (zones_clear && table_clear) return true;
+    if ((zones_clear ? height_spread : spread) <= k.margin_m / 2) return false;
+    const auto first = reach.begin() + (zones_clear ? 1 : 0);
+    const int split = static_cast<int>(std::max_element(first, reach.end()) - reach.begin());
     arm::JointVector upper_lo = lo, lower_hi = hi;
     lower_hi[split] = upper_lo[split] = (lo[split] + hi[split]) / 2;
     return box_clear(g, k, levers, lo, lower_hi, budget) && box_clear(g, k, levers, upper_lo, hi, budget);

@@ -27,7 +27,7 @@ MotionPlan in_waves(const MotionPlan& plan, const BoardPulses& start);
 
 // Every configuration a lag-free plan passes through from `start` (a limp servo jumps to its
 // first target), sampled so that no point of the arm moves more than the margin between two
-// samples. Error codes: "keep_out" naming the step, "position_unknown" (a joint stays limp
+// samples. Error codes: "keep_out" naming the plan's group ("group 2 of 5"), "position_unknown" (a joint stays limp
 // while others move), the calibrations'.
 Status check_plan(const arm::ArmConfig& arm, const KeepOut& keep_out, const BoardPulses& start, const MotionPlan& plan);
 

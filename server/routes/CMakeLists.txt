@@ -23,11 +23,13 @@ add_library(armd_routes STATIC
     mode_routes.cpp
     move_routes.cpp
     pose_routes.cpp
+    program_json.cpp
+    program_routes.cpp
     routes.cpp
     sim_routes.cpp
     status_routes.cpp
     topics.cpp)
 target_link_libraries(armd_routes
-    PUBLIC armd_api armd_sorting armd_calibration armd_flash armd_doctor armd_device armd_motion armd_store armd_sensor armd_arm
+    PUBLIC armd_api armd_programs armd_sorting armd_calibration armd_flash armd_doctor armd_device armd_motion armd_store armd_sensor armd_arm
            armd_common armd_time_text armd_log Boost::headers nlohmann_json::nlohmann_json)
 armd_warnings(armd_routes)

@@ -17,6 +17,7 @@
 #include "device/device.hpp"
 #include "flash/firmware_service.hpp"
 #include "motion/motion_model.hpp"
+#include "programs/program_service.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_service.hpp"
 #include "store/history_reader.hpp"
@@ -34,6 +35,7 @@ struct Domain {
     device::Device* device = nullptr;
     sorting::SortingService* sorting = nullptr;
     sorting::MotionExecutor* motion_exec = nullptr;  // every move of the arm, jobs' included
+    programs::ProgramService* programs = nullptr;    // taught programs, their checks and runs
     flash::FirmwareService* firmware = nullptr;      // flashing the board from the page
     calibration::ServoCalibrator* calibrator = nullptr;  // the servos' guided calibration
     calibration::SensorCalibrator* sensor_calibrator = nullptr;  // the IR sensor's sweep

@@ -300,6 +300,83 @@ void add_sensor_calibration(api::Router& r) {
                          {"error", nullable(object({{"code", string()}, {"message", string()}}))}}));
 }
 
+
+// Closed objects, so that a misspelt member fails a schema check as it fails the parser
+// (programs/program.cpp).
+json closed(json schema) {
+    schema["additionalProperties"] = false;
+    return schema;
+}
+
+// A step: one kind key, and a label.
+json step_kind(std::string_view kind, json action) {
+    return closed(object({{std::string(kind), std::move(action)}, optional("label", string())}));
+}
+
+json program_steps() {
+    const json mm = number("mm");
+    json kinds = json::array();
+    kinds.push_back(step_kind("move_joints", closed(object({{"angles_deg", with_description(array(number("deg"), 5),
+                                                                                            "base, shoulder, elbow, wrist, wrist_rotate")},
+                                                            optional("gripper_mm", mm)}))));
+    kinds.push_back(step_kind("move_pose", closed(object({{"x_mm", mm}, {"y_mm", mm}, {"z_mm", mm},
+                                                          {"pitch_deg", number("deg")}, optional("roll_deg", number("deg")),
+                                                          optional("path", with_description(text({"joint", "line"}),
+                                                                                            "joint if absent"))}))));
+    kinds.push_back(step_kind("gripper", json{{"oneOf", {closed(object({{"action", text({"open", "close"})}})),
+                                                         closed(object({{"opening_mm", mm}}))}}}));
+    kinds.push_back(step_kind("wait", closed(object({{"duration_s", number("s")}}))));
+    kinds.push_back(step_kind("wait_ir", json{{"oneOf", {closed(object({{"below_mm", mm}, {"timeout_s", number("s")}})),
+                                                         closed(object({{"above_mm", mm}, {"timeout_s", number("s")}}))}}}));
+    kinds.push_back(step_kind("repeat", closed(object({{"times", integer()}, {"steps", array(ref("ProgramStep"))}}))));
+    kinds.push_back(step_kind("sort_cycle", closed(object({{"mode", mode_number()}, optional("until_empty_s", number("s"))}))));
+    kinds.push_back(step_kind("speed", closed(object({{"percent", number("%")}}))));
+    return {{"oneOf", kinds}};
+}
+
+json run_state() {
+    return text({"running", "pausing", "paused", "stopping", "completed", "stopped", "aborted", "error", "interrupted"});
+}
+
+void add_programs(api::Router& r) {
+    r.add_schema("ProgramStep", program_steps());
+    r.add_schema("Program", object({{"name", string()}, {"description", string()}, {"version", integer()},
+                                    {"saved_at", string()}, {"steps", array(ref("ProgramStep"))}}));
+    r.add_schema("ProgramSummary", object({{"name", string()}, {"description", string()}, {"version", integer()},
+                                           {"saved_at", string()}, {"step_count", integer()}}));
+    r.add_schema("ProgramList", object({{"programs", array(ref("ProgramSummary"))}}));
+    r.add_schema("ProgramVersions", object({{"versions", array(ref("ProgramSummary"))}}));
+    r.add_schema("CheckedStep",
+                 object({{"step", with_description(string(), "its address: 3.2 is the second step inside step 3")},
+                         {"pass", with_description(array(integer()), "the passes of the repeats around it")},
+                         {"kind", string()}, optional("label", string()), {"start_s", number("s")},
+                         {"duration_s", number("s")},
+                         {"exact", with_description(boolean(), "false: a sensor wait's timeout, a sort cycle's move to its measure pose")},
+                         {"peak_ma", number("mA")}, {"path_mm", array(array(number("mm"), 3))},
+                         {"end_angles_deg", array(number("deg"), 5)}, {"end_gripper_mm", number("mm")}}));
+    r.add_schema("ProgramCheck",
+                 object({{"ok", boolean()}, {"duration_s", number("s")}, {"peak_ma", number("mA")},
+                         {"budget_ma", number("mA")}, {"steps", array(ref("CheckedStep"))},
+                         {"failure", nullable(object({{"step", string()}, {"pass", array(integer())}, {"code", string()},
+                                                      {"message", string()}, optional("zone", string()),
+                                                      optional("link", string())}))}}));
+    r.add_schema("RunStep", object({{"step", string()}, {"pass", array(integer())}, {"kind", string()},
+                                    {"started_at", string()}, {"ended_at", nullable(string())},
+                                    {"outcome", nullable(text({"done", "failed", "cancelled"}))},
+                                    {"message", string()}, {"job_id", nullable(integer())}}));
+    r.add_schema("ProgramRun",
+                 object({{"id", integer()}, {"program", string()}, {"version", integer()}, {"state", run_state()},
+                         {"step_mode", boolean()}, {"step", nullable(string())}, {"pass", array(integer())},
+                         {"steps_done", integer()}, {"steps_total", integer()}, {"message", string()},
+                         {"started_at", string()}, {"ended_at", nullable(string())},
+                         optional("steps", with_description(array(ref("RunStep")), "GET /api/program-runs/{id} only"))}));
+    r.add_schema("ProgramRunPage", object({{"runs", array(ref("ProgramRun"))}, {"total", integer()}}));
+    r.add_schema("ProgramStepEvent",
+                 object({{"run_id", integer()}, {"step", string()}, {"pass", array(integer())}, {"kind", string()},
+                         {"event", text({"start", "end"})}, {"at", string()},
+                         optional("outcome", text({"done", "failed", "cancelled"})), optional("message", string())}));
+}
+
 }  // namespace
 
 void add_domain_schemas(api::Router& router) {
@@ -310,6 +387,7 @@ void add_domain_schemas(api::Router& router) {
     add_arm(router);
     add_poses(router);
     add_keep_out(router);
+    add_programs(router);
     add_supply(router);
     add_sim(router);
     router.add_schema("Status", object({{"link", ref("Link")},

@@ -8,7 +8,7 @@
 namespace armd::routes {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, unsigned>, 27> kStatuses = {{
+constexpr std::array<std::pair<std::string_view, unsigned>, 30> kStatuses = {{
     {"job_running", 409},
     {"flash_running", 409},
     {"port_busy", 409},
@@ -18,12 +18,15 @@ constexpr std::array<std::pair<std::string_view, unsigned>, 27> kStatuses = {{
     {"motion_running", 409},
     {"sweep_running", 409},
     {"zone_occupied", 409},
+    {"no_run", 409},
     {"not_found", 404},
     {"unknown_job", 404},
     {"unknown_pose", 404},
     {"unknown_joint", 404},
     {"unknown_reference", 404},
     {"unknown_zone", 404},
+    {"unknown_program", 404},
+    {"unknown_run", 404},
     {"not_simulated", 404},
     {"invalid_request", 400},
     {"invalid_parameters", 400},

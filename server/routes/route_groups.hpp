@@ -18,6 +18,7 @@ void add_history_routes(api::Server& server, Domain& d);
 void add_arm_routes(api::Server& server, Domain& d);
 void add_pose_routes(api::Server& server, Domain& d);
 void add_keep_out_routes(api::Server& server, Domain& d);
+void add_program_routes(api::Server& server, Domain& d);
 void add_mode_routes(api::Server& server, Domain& d);
 void add_sim_routes(api::Server& server, Domain& d);
 

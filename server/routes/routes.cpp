@@ -48,6 +48,7 @@ Status add_routes(api::Server& server, Domain& domain) {
     add_arm_routes(server, domain);
     add_pose_routes(server, domain);
     add_keep_out_routes(server, domain);
+    add_program_routes(server, domain);
     add_mode_routes(server, domain);
     add_sim_routes(server, domain);
     return Ok{};

@@ -2,6 +2,7 @@
 
 #include "api/schema.hpp"
 #include "routes/domain_json.hpp"
+#include "routes/program_json.hpp"
 
 namespace armd::routes {
 
@@ -32,7 +33,8 @@ constexpr TopicSpec kTopics[] = {
     {"link", api::TopicKind::event, "Link"},     {"job", api::TopicKind::event, "Job"},
     {"object", api::TopicKind::event, "SortedObject"}, {"carried_object", api::TopicKind::event, "CarriedObject"},
     {"firmware", api::TopicKind::event, "FirmwareFlash"}, {"sensor_sweep", api::TopicKind::event, "SensorSweep"},
-    {"supply", api::TopicKind::sample, "Supply"},
+    {"supply", api::TopicKind::sample, "Supply"}, {"program_run", api::TopicKind::event, "ProgramRun"},
+    {"program_step", api::TopicKind::event, "ProgramStepEvent"},
 };
 
 }  // namespace
@@ -64,6 +66,12 @@ void Topics::bind() {
     });
     sweep_ = d_.sensor_calibrator->subscribe([this](const calibration::SweepStatus& sweep) {
         (void)server_.hub().publish("sensor_sweep", sweep_json(sweep));
+    });
+    program_runs_ = d_.programs->subscribe_runs([this](const programs::RunSnapshot& run) {
+        (void)server_.hub().publish("program_run", program_run_json(run));
+    });
+    program_steps_ = d_.programs->subscribe_steps([this](const programs::StepEvent& event) {
+        (void)server_.hub().publish("program_step", step_event_json(event));
     });
     carried_ = d_.sorting->subscribe_carried([this](const sorting::CarriedObjectEvent& carried) {
         (void)server_.hub().publish("carried_object", carried_json(carried));

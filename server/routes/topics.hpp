@@ -3,7 +3,8 @@
 // `joints` (when a pulse or moving flag changes), `link` (state changes), `job` (every
 // transition), `object` (each sorted object), `carried_object` (an object found in the jaws at
 // a job's start), `firmware` (a flash's progress and outcome), `supply` (the supply's figures,
-// when they change); `lease` is the server's own. Also the `jog_keepalive` message. bind() once:
+// when they change), `program_run` (a program run's every transition and step) and
+// `program_step` (each step's start and end); `lease` is the server's own. Also the `jog_keepalive` message. bind() once:
 // the device and the service live as long as the process.
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,8 @@ private:
     device::Subscription carried_;
     device::Subscription flash_;
     device::Subscription sweep_;
+    device::Subscription program_runs_;
+    device::Subscription program_steps_;
     nlohmann::json last_joints_;
     nlohmann::json last_supply_;
     std::optional<device::LinkState> last_link_;

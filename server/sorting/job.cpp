@@ -47,6 +47,19 @@ std::string_view to_string(JobPhase phase) {
     return "idle";
 }
 
+Result<JobState> after_control(JobState from, JobControl control, std::string_view what) {
+    const bool live = from == JobState::running || from == JobState::pausing || from == JobState::paused;
+    const bool allowed = control == JobControl::pause    ? from == JobState::running
+                         : control == JobControl::resume ? from == JobState::pausing || from == JobState::paused
+                                                         : live;
+    static constexpr std::string_view kVerbs[] = {"pause", "resume", "stop"};
+    if (!allowed)
+        return make_error("invalid_transition", "cannot " + std::string(kVerbs[static_cast<int>(control)]) + " " +
+                                                    std::string(what) + " that is " + std::string(to_string(from)));
+    static constexpr JobState kNext[] = {JobState::pausing, JobState::running, JobState::stopping};
+    return kNext[static_cast<int>(control)];
+}
+
 bool is_final(JobState state) {
     return state == JobState::completed || state == JobState::stopped || state == JobState::aborted ||
            state == JobState::error || state == JobState::interrupted;

@@ -34,6 +34,12 @@ std::string to_json(const JobParams& params);
 enum class JobState { running, pausing, paused, stopping, completed, stopped, aborted, error, interrupted };
 enum class JobPhase { starting, measuring, picking, verifying, placing, returning, idle };
 
+// The operator's controls of a running job (or program run) and the state each leads to:
+// pause → pausing, resume → running, stop → stopping. Error code "invalid_transition" from a
+// state that does not allow it; `what` names the thing controlled in its message.
+enum class JobControl { pause, resume, stop };
+Result<JobState> after_control(JobState from, JobControl control, std::string_view what);
+
 std::string_view to_string(JobState state);
 std::string_view to_string(JobPhase phase);
 bool is_final(JobState state);

@@ -8,10 +8,6 @@ namespace {
 
 using boost::asio::awaitable;
 
-Error invalid_transition(JobState from, const char* to) {
-    return make_error("invalid_transition",
-                      "cannot " + std::string(to) + " a job that is " + std::string(to_string(from)));
-}
 
 std::string describe(const Error& e) { return e.code + ": " + e.message; }
 
@@ -39,26 +35,12 @@ JobRunner::JobRunner(SortContext context, store::Store& store, JobSnapshot snaps
       cycle_(context),
       destinations_(context.model.arm, context.config.poses, snapshot_.params.mode) {}
 
-Status JobRunner::pause() {
-    if (snapshot_.state != JobState::running) return invalid_transition(snapshot_.state, "pause");
-    set_state(JobState::pausing);
-    return Ok{};
-}
-
-Status JobRunner::resume() {
-    if (snapshot_.state != JobState::pausing && snapshot_.state != JobState::paused)
-        return invalid_transition(snapshot_.state, "resume");
-    set_state(JobState::running);
-    ctx_.claim.token.notify();
-    return Ok{};
-}
-
-Status JobRunner::stop() {
-    if (snapshot_.state != JobState::running && snapshot_.state != JobState::pausing &&
-        snapshot_.state != JobState::paused)
-        return invalid_transition(snapshot_.state, "stop");
-    set_state(JobState::stopping);
-    ctx_.claim.token.notify();
+Status JobRunner::control(JobControl control) {
+    const auto next = after_control(snapshot_.state, control, "a job");
+    if (!next) return next.error();
+    set_state(*next);
+    // A resume or a stop wakes the job where it waits at its safe point.
+    if (control != JobControl::pause) ctx_.claim.token.notify();
     return Ok{};
 }
 

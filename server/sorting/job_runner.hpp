@@ -42,14 +42,15 @@ public:
     boost::asio::awaitable<void> run();
 
     // Error code "invalid_transition" when the state does not allow it.
-    Status pause();
-    Status resume();
-    Status stop();
+    Status pause() { return control(JobControl::pause); }
+    Status resume() { return control(JobControl::resume); }
+    Status stop() { return control(JobControl::stop); }
     void abort(Error why);
 
     const JobSnapshot& snapshot() const { return snapshot_; }
 
 private:
+    Status control(JobControl control);
     // The loop; its Status is how the job ended when it did not end by itself.
     boost::asio::awaitable<Status> sort_objects();
     // One object from its reading to its row; false when the object is still on the area.

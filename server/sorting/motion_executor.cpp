@@ -55,11 +55,15 @@ Status MotionExecutor::set_keep_out(motion::KeepOut keep_out) {
 }
 
 Result<motion::MotionPlan> MotionExecutor::guarded_to_run(motion::MotionPlan plan) {
-    motion::BoardPulses start{};
-    for (std::size_t ch = 0; ch < start.size(); ++ch) start[ch] = device_.state().pulses_us[ch];
-    auto safe = motion::guard_plan(model_.arm, keep_out_, start, std::move(plan));
+    auto safe = motion::guard_plan(model_.arm, keep_out_, pulses(), std::move(plan));
     if (safe && !safe->steps.empty()) planned_peak_ma_ = motion::peak_draw_ma(model_, *safe);
     return safe;
+}
+
+motion::ChannelPulses MotionExecutor::pulses() const {
+    motion::ChannelPulses now{};
+    for (std::size_t ch = 0; ch < now.size(); ++ch) now[ch] = device_.state().pulses_us[ch];
+    return now;
 }
 
 Result<motion::ArmState> MotionExecutor::current() const {
@@ -89,21 +93,7 @@ motion::ArmState MotionExecutor::known_or(const motion::ArmState& fallback) cons
 }
 
 Result<motion::MotionPlan> MotionExecutor::first_moves(const motion::ArmState& target) const {
-    const auto pulses = motion::channel_pulses(model_.arm, target);
-    if (!pulses) return pulses.error();
-    const auto& now = device_.state().pulses_us;
-    motion::MotionPlan plan;
-    plan.end = target;
-    int previous = -1;
-    for (int ch = 0; ch < arm::kChannelCount; ++ch) {
-        if (now[static_cast<std::size_t>(ch)] != 0) continue;
-        motion::MotionStep step;
-        step.targets.push_back({ch, (*pulses)[static_cast<std::size_t>(ch)], 0});
-        if (previous >= 0) step.after.set(static_cast<std::size_t>(previous));
-        plan.steps.push_back(step);
-        previous = ch;
-    }
-    return plan;
+    return motion::first_moves(model_.arm, pulses(), target);
 }
 
 awaitable<Result<PlanReport>> MotionExecutor::run(MotionClaim& claim, const motion::MotionPlan& plan) {

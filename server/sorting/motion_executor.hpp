@@ -15,6 +15,7 @@
 #include "common/result.hpp"
 #include "device/device.hpp"
 #include "motion/arm_state.hpp"
+#include "motion/channel_pulses.hpp"
 #include "motion/keep_out.hpp"
 #include "motion/keep_out_path.hpp"
 #include "motion/motion_model.hpp"
@@ -67,6 +68,8 @@ public:
 
     // Where the arm is; error "position_unknown" while a servo is limp.
     Result<motion::ArmState> current() const;
+    // The pulses last commanded, by channel; 0 for a limp servo.
+    motion::ChannelPulses pulses() const;
     // Where the arm is, with what is not known (a limp servo) taken from `fallback`.
     motion::ArmState known_or(const motion::ArmState& fallback) const;
 
@@ -74,9 +77,7 @@ public:
     // Every plan is checked against the keep-out zones first (keep_out_path.hpp), and may run
     // regrouped for it: error "keep_out", nothing sent.
     boost::asio::awaitable<Result<PlanReport>> run(MotionClaim& claim, const motion::MotionPlan& plan);
-    // Every limp servo to its place in `target`, alone, in turn and at once (none: no steps).
-    // Nothing is known of where such a servo is, so no ramp and no current budget can be planned
-    // for it, nor for two of them together.
+    // Every limp servo to its place in `target` (motion::first_moves).
     Result<motion::MotionPlan> first_moves(const motion::ArmState& target) const;
 
     // The operator's motions, each claiming the arm until it ends. Error codes: "job_running",

@@ -78,12 +78,9 @@ std::optional<JobSnapshot> SortingService::current_job() const {
     return last_;
 }
 
-namespace {
-
-// The taught poses a mode goes to, checked when it starts: a zone drawn over a bin refuses the
-// job at once rather than with an object in the jaws. The paths between them are checked as each
-// cycle plans them.
-Status poses_clear(const SortingConfig& config, const arm::Geometry& geometry, SortMode mode) {
+// Checked when a job starts: a zone drawn over a bin refuses the job at once rather than with an
+// object in the jaws. The paths between the poses are checked as each cycle plans them.
+Status mode_poses_clear(const SortingConfig& config, const arm::Geometry& geometry, SortMode mode) {
     const auto& p = config.poses;
     std::vector<std::pair<const char*, const TaughtPose*>> poses = {{"measure", &p.measure}};
     switch (mode) {
@@ -101,12 +98,11 @@ Status poses_clear(const SortingConfig& config, const arm::Geometry& geometry, S
     return Ok{};
 }
 
-}  // namespace
 
 Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
     if (busy()) return make_error("job_running", "a job is running: stop or abort it first");
     if (auto valid = validate(params); !valid) return valid.error();
-    if (auto clear = poses_clear(config_, model_.arm.geometry, params.mode); !clear) return clear.error();
+    if (auto clear = mode_poses_clear(config_, model_.arm.geometry, params.mode); !clear) return clear.error();
     if (auto fault = device_fault(device_.state())) return *fault;
     auto claim = motion_.claim_for_job();
     if (!claim) return claim.error();
@@ -194,6 +190,12 @@ awaitable<Result<std::optional<JobSnapshot>>> SortingService::emergency_stop() {
     }
     if (!stopped) co_return stopped.error();
     co_return ended;
+}
+
+JobEvents SortingService::published_events() {
+    return {[this](const JobSnapshot& s) { job_observers_.publish(s); },
+            [this](const store::SortedObject& o) { object_observers_.publish(o); },
+            [this](const CarriedObjectEvent& c) { carried_observers_.publish(c); }};
 }
 
 Subscription SortingService::subscribe_jobs(std::function<void(const JobSnapshot&)> observer) {

@@ -28,6 +28,10 @@ namespace armd::sorting {
 
 using device::Subscription;
 
+// Error "keep_out" when a pose the mode goes to (the measure pose, its destinations) is in a
+// keep-out zone or too near the table; the message names the pose.
+Status mode_poses_clear(const SortingConfig& config, const arm::Geometry& geometry, SortMode mode);
+
 class SortingService {
 public:
     // config_file is where teach_pose() and calibrate_baseline() save the two sections.
@@ -94,6 +98,12 @@ public:
     const motion::KeepOut& keep_out() const { return motion_.keep_out(); }
 
     const SortingConfig& config() const { return config_; }
+    const sensor::SensorModel& sensor() const { return sensor_; }
+    device::Device& device() { return device_; }
+    store::Store& store() { return store_; }
+    // The events of a job another service runs under its own claim (a program's sort cycle),
+    // published as this service's own: the job and object topics show them.
+    JobEvents published_events();
     const motion::MotionModel& model() const { return model_; }
     MotionExecutor& motion() { return motion_; }
     // For GET /api/poses: every pose in joints (deg) and its grip point (mm), the slot grids,

@@ -15,6 +15,7 @@
 #include "store/filter.hpp"
 #include "store/jobs.hpp"
 #include "store/objects.hpp"
+#include "store/programs.hpp"
 #include "store/records.hpp"
 #include "store/statistics.hpp"
 #include "store/wal_checkpointer.hpp"
@@ -53,7 +54,8 @@ public:
     // Read it with next() until it gives "" (store/csv_export.hpp); writes go on meanwhile.
     Result<CsvExport> csv_export(const ObjectFilter& filter, const Ordering& ordering);
 
-    // For maintenance and checks (integrity_check, EXPLAIN QUERY PLAN).
+    // For the tables kept by their own module (programs.hpp), maintenance and checks
+    // (integrity_check, EXPLAIN QUERY PLAN).
     Database& database() { return db_; }
     // The background WAL checkpoints so far (none for an in-memory database, which has no WAL).
     CheckpointProgress checkpoints() const { return checkpointer_ ? checkpointer_->progress() : CheckpointProgress{}; }

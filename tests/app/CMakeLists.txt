@@ -16,7 +16,9 @@ add_executable(armd_app_tests
     firmware_test.cpp
     servo_operator.cpp
     servo_calibration_test.cpp
-    commissioning_test.cpp)
+    commissioning_test.cpp
+    program_cli_test.cpp
+    program_test.cpp)
 target_link_libraries(armd_app_tests PRIVATE armd_store GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(armd_app_tests PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>"

@@ -15,7 +15,7 @@ namespace {
 using testing::rotation_error;
 using testing::shipped_config;
 
-TEST(ForwardKinematics, AgreesWithKdlOnEveryFrameForTenThousandConfigurations) {
+TEST(ForwardKinematics, AgreesWithKdlOnEveryFrameAndJointPointForTenThousandConfigurations) {
     const ArmConfig& arm = shipped_config();
     const KDL::Chain chain = testing::kdl_chain(arm, 0.0);
     KDL::ChainFkSolverPos_recursive kdl_fk(chain);
@@ -37,6 +37,11 @@ TEST(ForwardKinematics, AgreesWithKdlOnEveryFrameForTenThousandConfigurations) {
         worst_position =
             std::max(worst_position, (closed.translation() - frames[5].translation()).norm());
         worst_rotation = std::max(worst_rotation, rotation_error(closed.linear(), frames[5].linear()));
+        const auto points = joint_points(arm.geometry, q);
+        for (const auto& [point, frame] : {std::pair{0, 1}, {1, 2}, {2, 3}, {3, 5}}) {
+            worst_position = std::max(worst_position, (points[static_cast<std::size_t>(point)] -
+                                                       frames[static_cast<std::size_t>(frame)].translation()).norm());
+        }
     }
     EXPECT_LE(worst_position, 1e-9);
     EXPECT_LE(worst_rotation, 1e-9);

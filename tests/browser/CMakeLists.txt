@@ -57,6 +57,17 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         TIMEOUT 240
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
 
+    # Programs from the page: taught by jogging, saved, checked, run, refused for a keep-out zone;
+    # a file of every kind of step imported, edited, saved and exported.
+    add_test(NAME browser.programs
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/programs.test.mjs)
+    set_tests_properties(browser.programs PROPERTIES
+        LABELS browser
+        RUN_SERIAL TRUE
+        FIXTURES_REQUIRED armd_web
+        TIMEOUT 300
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
+
     # Calibrating the IR sensor from the page: the sweep, live, on a simulated sensor unit.
     add_test(NAME browser.sensor
              COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/sensor.test.mjs)

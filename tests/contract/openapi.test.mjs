@@ -55,13 +55,13 @@ test('every answer has a schema that compiles, and every object is typed and lis
 
 test('every WebSocket topic and message has its schema', () => {
   const c = contract(document);
-  for (const topic of ['ir', 'joints', 'link', 'job', 'object', 'lease', 'carried_object', 'firmware', 'sensor_sweep', 'supply']) {
+  for (const topic of ['ir', 'joints', 'link', 'job', 'object', 'lease', 'carried_object', 'firmware', 'sensor_sweep', 'supply', 'program_run', 'program_step']) {
     assert.ok(c.has(`ws.${topic}`), `ws.${topic}`);
   }
   for (const type of ['auth', 'subscribe', 'unsubscribe', 'jog_keepalive']) assert.ok(c.has(`ws.client.${type}`), type);
   for (const type of ['auth_ok', 'subscribed', 'unsubscribed', 'error', 'jog_keepalive']) assert.ok(c.has(`ws.reply.${type}`), type);
   assert.ok(c.check(c.schemaPointer('ws.ir'), { topic: 'ir', seq: 1, t: 1.5, data: { raw: 1 } }).length > 0);
-  assert.equal(document.components.schemas.WsMessage.oneOf.length, 15);
+  assert.equal(document.components.schemas.WsMessage.oneOf.length, 17);
   assert.deepEqual(c.check(c.schemaPointer('WsMessage'), { type: 'error', code: 'bad_request', message: 'x' }), []);
   assert.deepEqual(c.check(c.schemaPointer('WsClientMessage'), { type: 'subscribe', topics: ['ir'] }), []);
 });

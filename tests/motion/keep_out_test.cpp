@@ -144,7 +144,7 @@ TEST(KeepOutPlan, ASheetThinnerThanTheMarginCannotBeCrossedBetweenSamples) {
     ASSERT_FALSE(crossed.ok());
     EXPECT_EQ(crossed.error().code, "keep_out");
     EXPECT_EQ(context(crossed.error(), "zone"), "sheet");
-    EXPECT_NE(crossed.error().message.find("step 1 of"), std::string::npos) << crossed.error().message;
+    EXPECT_NE(crossed.error().message.find("group 1 of"), std::string::npos) << crossed.error().message;
     to.q[0] = deg(-20);
     auto short_of_it = plan_joint_move(model, from, to);
     ASSERT_TRUE(short_of_it.ok());

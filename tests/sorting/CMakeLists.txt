@@ -2,6 +2,8 @@
 # world behind a real pty, the Device, motion, SQLite in a temporary directory, the service.
 add_library(armd_sorting_stack STATIC stack_fixture.cpp)
 target_link_libraries(armd_sorting_stack PUBLIC armd_sorting armd_sim GTest::gtest)
+# Other suites build on the stack too (tests/programs).
+target_include_directories(armd_sorting_stack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(armd_sorting_stack PUBLIC
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     ARMD_TEST_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

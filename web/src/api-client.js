@@ -1,17 +1,19 @@
 // The REST client of docs/rest.md: the token goes in X-Api-Key, the control lease in X-Lease-Id,
-// and every failure becomes an ApiError carrying the server's {"error": {code, message, field?}}.
+// and every failure becomes an ApiError carrying the server's {"error": {code, message, field?, step?}}.
 import * as store from './store.js';
 import { loadToken } from './token-store.js';
 import { readErrorBody } from './contract.js';
 
 export class ApiError extends Error {
-  // `refused`: what a keep_out refusal names, {zone, link}; null otherwise.
-  constructor(status, code, message, field = null, refused = null) {
+  // `refused`: what a keep_out refusal names, {zone, link}; null otherwise. `step`: the program
+  // step a run was refused for.
+  constructor(status, code, message, field = null, refused = null, step = null) {
     super(message);
     this.status = status;
     this.code = code;
     this.field = field;
     this.refused = refused;
+    this.step = step;
   }
 }
 
@@ -53,7 +55,7 @@ async function errorFrom(response, where) {
   }
   const error = readErrorBody(parsed, where);
   const refused = error.zone ? { zone: error.zone, link: error.link } : null;
-  return new ApiError(response.status, error.code ?? `http_${response.status}`, error.message ?? `HTTP ${response.status}`, error.field, refused);
+  return new ApiError(response.status, error.code ?? `http_${response.status}`, error.message ?? `HTTP ${response.status}`, error.field, refused, error.step);
 }
 
 async function send(method, path, { body, query } = {}) {

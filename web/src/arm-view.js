@@ -1,7 +1,7 @@
 // The 3D arm (three.js): the D-H chain from /api/arm/model drawn as links and joints on the
 // table with its sorting area, bins and areas and the keep-out zones, following the live joint
-// angles, with a marker where a Cartesian target is. It renders only when something changes, to
-// spare the CPU.
+// angles, with a marker where a Cartesian target is and a checked program's path, its arm playing
+// through the steps. It renders only when something changes (or a program plays), to spare the CPU.
 import {
   WebGLRenderer, Scene, PerspectiveCamera, Object3D, Mesh, Group, Color, Vector3,
   AmbientLight, DirectionalLight, MeshStandardMaterial, MeshBasicMaterial, LineBasicMaterial,
@@ -18,7 +18,11 @@ import { showError } from './notices.js';
 
 const DEG = Math.PI / 180;
 const LINK_RADIUS_MM = 9;
-const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020, keepOut: 0xe04848, workspace: 0x3fbf9f };
+const COLOURS = { link: 0x3d7bd9, joint: 0xe8e8e8, table: 0x2a3038, sorting: 0x8a6d3b, bin: 0x5aa06a, area: 0x7a5ab0, reachable: 0x3fbf5f, unreachable: 0xe04848, pending: 0xe0b040, reference: 0xf0a020, keepOut: 0xe04848, workspace: 0x3fbf9f, program: 0x40c8e8 };
+// A checked program plays in its own time, slowed down to be seen when shorter than this, and
+// sped up when longer than that.
+const SHORTEST_PLAY_S = 3;
+const LONGEST_PLAY_S = 10;
 
 let renderer; let scene; let camera; let controls;
 let armRoot = null;
@@ -30,6 +34,9 @@ let targetMarker = null;
 let ghost = null;  // the reference pose's arm, drawn see-through
 let zoneGroup = null;
 let envelope = null;  // the workspace's envelope, revolved over the base's range
+let programGhost = null;  // a checked program's arm, played through its steps
+let programPath = null;
+let playback = null;  // the play in progress: a newer one ends it
 let renderQueued = false;
 
 function requestRender() {
@@ -79,6 +86,7 @@ function armFigure(materials) {
 function buildArm() {
   if (armRoot) scene.remove(armRoot);
   if (ghost) scene.remove(ghost.root);
+  if (programGhost) scene.remove(programGhost.root);
   const figure = armFigure({
     link: new MeshStandardMaterial({ color: COLOURS.link, metalness: 0.2, roughness: 0.6 }),
     joint: new MeshStandardMaterial({ color: COLOURS.joint, roughness: 0.5 }),
@@ -92,7 +100,11 @@ function buildArm() {
   const see = (color) => new MeshBasicMaterial({ color, transparent: true, opacity: 0.35, depthWrite: false });
   ghost = armFigure({ link: see(COLOURS.reference), joint: see(COLOURS.reference), finger: see(COLOURS.reference) });
   scene.add(ghost.root);
+  const program = see(COLOURS.program);
+  programGhost = armFigure({ link: program, joint: program, finger: program });
+  scene.add(programGhost.root);
   showReference();
+  showProgramPreview();
 }
 
 function buildGripper(materials) {
@@ -114,6 +126,55 @@ function setAngles(frames, anglesDeg) {
   });
 }
 
+function setOpening(pair, openingMm) {
+  for (const finger of pair) finger.position.x = finger.userData.side * (openingMm / 2 + 2);
+}
+
+// The pose at `t` s into the program, interpolated between the frames around it.
+function poseAt(frames, t) {
+  const next = frames.findIndex((frame) => frame.t_s > t);
+  if (next === -1) return frames.at(-1);
+  if (next === 0) return frames[0];
+  const [a, b] = [frames[next - 1], frames[next]];
+  const k = (t - a.t_s) / (b.t_s - a.t_s);
+  const gripper = a.gripper_mm === null || b.gripper_mm === null ? b.gripper_mm : a.gripper_mm + (b.gripper_mm - a.gripper_mm) * k;
+  return { angles: a.angles.map((angle, i) => angle + (b.angles[i] - angle) * k), gripper_mm: gripper };
+}
+
+function playFrame(play, now) {
+  if (playback !== play) return;
+  const t = ((now - play.startMs) / 1000) * play.speedUp;
+  const pose = poseAt(play.frames, t);
+  setAngles(programGhost.frames, pose.angles);
+  if (pose.gripper_mm !== null) setOpening(programGhost.fingers, pose.gripper_mm);
+  renderer.render(scene, camera);
+  if (t < play.frames.at(-1).t_s) requestAnimationFrame((later) => playFrame(play, later));
+}
+
+// The checked program (store key programPreview: the grip point's path as [x, y, z] points and
+// frames {t_s, angles, gripper_mm} in time order): the path as a line, and the see-through arm
+// playing through the frames from the start each time the preview is set.
+function showProgramPreview() {
+  if (!scene || !programGhost) return;
+  if (programPath) scene.remove(programPath);
+  programPath = null;
+  const preview = store.get('programPreview');
+  if (preview?.points.length > 1) {
+    programPath = new Line(new BufferGeometry().setFromPoints(preview.points.map((point) => new Vector3(...point))), new LineBasicMaterial({ color: COLOURS.program }));
+    scene.add(programPath);
+  }
+  programGhost.root.visible = Boolean(preview?.frames.length);
+  $('#arm-program').textContent = preview ? `cyan: the checked program, its grip point's path (${preview.points.length} points) and its arm playing the steps` : '';
+  showLegend(store.get('model'));
+  playback = null;
+  if (!programGhost.root.visible) return requestRender();
+  const total = preview.frames.at(-1).t_s;
+  const playS = Math.min(Math.max(total, SHORTEST_PLAY_S), LONGEST_PLAY_S);
+  const play = { frames: preview.frames, startMs: performance.now(), speedUp: total > 0 ? total / playS : 1 };
+  playback = play;
+  requestAnimationFrame((now) => playFrame(play, now));
+}
+
 // The reference pose the servo calibration asks the operator to match, or none.
 function showReference() {
   const angles = store.get('referencePose');
@@ -128,9 +189,7 @@ function showJoints() {
   const byName = new Map((store.get('joints') ?? []).map((joint) => [joint.name, joint.angle_deg]));
   setAngles(jointFrames, JOINTS.slice(0, jointFrames.length).map((name) => byName.get(name) ?? 0));
   const opening = store.get('gripper')?.opening_mm;
-  if (opening !== null && opening !== undefined) {
-    for (const finger of fingers) finger.position.x = finger.userData.side * (opening / 2 + 2);
-  }
+  if (opening !== null && opening !== undefined) setOpening(fingers, opening);
   const pose = store.get('pose');
   $('#arm-pose').textContent = pose ? `grip point x ${fmt(pose.x_mm, 0)} · y ${fmt(pose.y_mm, 0)} · z ${fmt(pose.z_mm, 0)} mm · pitch ${fmt(pose.pitch_deg, 0)}°` : '';
   requestRender();
@@ -177,6 +236,7 @@ function showLegend(model) {
   for (const bin of model?.bins ?? []) items.push(el('li', {}, swatch(COLOURS.bin), `bin: ${bin.name}`));
   for (const area of model?.areas ?? []) items.push(el('li', {}, swatch(COLOURS.area), `area: ${area.name}`));
   if (envelope?.visible) items.push(el('li', {}, swatch(COLOURS.workspace), 'workspace envelope'));
+  if (programPath) items.push(el('li', {}, swatch(COLOURS.program), 'checked program: grip-point path and arm'));
   if (store.get('keepOut')?.zones.length) items.push(el('li', {}, swatch(COLOURS.keepOut), 'keep-out zone (solid: it refused the last move)'));
   items.push(el('li', {}, swatch(COLOURS.reachable), 'Cartesian target (red when unreachable)'));
   $('#arm-legend').replaceChildren(...items);
@@ -327,4 +387,5 @@ export function mountArmView() {
     requestRender();
   });
   store.on('keepOutRefusal', showZones);
+  store.on('programPreview', showProgramPreview);
 }

@@ -99,7 +99,7 @@ const SHAPES = {
   baseline: { baseline_mm: 'number' },
   modes: { modes: 'array' },
   mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
-  error: { code: 'string', message: 'string', field: 'string|absent', zone: 'string|absent', link: 'string|absent' },
+  error: { code: 'string', message: 'string', field: 'string|absent', step: 'string|absent', zone: 'string|absent', link: 'string|absent' },
   supply: { budget_ma: 'integer', moving_ma: 'integer', planned_peak_ma: 'integer|null', measured_ma: 'number|null' },
   statics: { payload_g: 'number', joints: 'array', max_payload_g: 'number|null', limiting_joint: 'string|null', overloaded: 'string|absent' },
   staticsJoint: { name: 'string', torque_kgcm: 'number', rated_kgcm: 'number', ratio: 'number', within_rating: 'boolean' },
@@ -127,6 +127,14 @@ const SHAPES = {
   sweepPoint: { distance_mm: 'number', volts: 'number' },
   sweepRecord: { version: 'integer', at: 'string', gain: 'number', offset_v: 'number', fold_mm: 'number|null', rms_error_mm: 'number', max_error_mm: 'number', arm_time_s: 'number', points: 'array' },
   fittedPoint: { distance_mm: 'number', volts: 'number', fitted: 'boolean', residual_v: 'number', error_mm: 'number|null' },
+  programs: { programs: 'array' },
+  programSummary: { name: 'string', description: 'string', version: 'integer', saved_at: 'string', step_count: 'integer' },
+  program: { name: 'string', description: 'string', version: 'integer', saved_at: 'string', steps: 'array' },
+  programCheck: { ok: 'boolean', duration_s: 'number', peak_ma: 'number', budget_ma: 'number', steps: 'array', failure: 'object|null' },
+  checkedStep: { step: 'string', pass: 'array', kind: 'string', label: 'string|absent', start_s: 'number', duration_s: 'number', exact: 'boolean', peak_ma: 'number', path_mm: 'array', end_angles_deg: 'array', end_gripper_mm: 'number' },
+  checkFailure: { step: 'string', pass: 'array', code: 'string', message: 'string', zone: 'string|absent', link: 'string|absent' },
+  programRun: { id: 'integer', program: 'string', version: 'integer', state: 'string', step_mode: 'boolean', step: 'string|null', pass: 'array', steps_done: 'integer', steps_total: 'integer', message: 'string', started_at: 'string', ended_at: 'string|null' },
+  programRuns: { runs: 'array', total: 'integer' },
   flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
 };
 
@@ -457,8 +465,106 @@ export function readGaugeCheck(raw, where = 'POST /api/calibration/sensor/check'
   return read(raw, where, SHAPES.gaugeCheck);
 }
 
-// Every error answer: {"error": {code, message, field?}}, field naming the member at fault.
+// A program's steps: each an object with exactly one kind (its fields below) and an optional
+// label. The editor keeps them in this shape, which is also the PUT body and the file format.
+export const STEP_KINDS = {
+  move_joints: { angles_deg: 'array', gripper_mm: 'number|absent' },
+  move_pose: { x_mm: 'number', y_mm: 'number', z_mm: 'number', pitch_deg: 'number', roll_deg: 'number|absent', path: 'string|absent' },
+  gripper: { action: 'string|absent', opening_mm: 'number|absent' },
+  wait: { duration_s: 'number' },
+  wait_ir: { below_mm: 'number|absent', above_mm: 'number|absent', timeout_s: 'number' },
+  repeat: { times: 'integer', steps: 'array' },
+  sort_cycle: { mode: 'integer', until_empty_s: 'number|absent' },
+  speed: { percent: 'number' },
+};
+
+export function stepKind(step) {
+  return KINDS.object(step) ? Object.keys(step).find((key) => key in STEP_KINDS) ?? null : null;
+}
+
+// The steps as the server stores them, nested repeats included, with only the fields it sent.
+export function readProgramSteps(raw, where) {
+  return list(raw, where).map((source, i) => {
+    const at = `${where}[${i}]`;
+    const kind = stepKind(source);
+    if (!kind) {
+      reportViolation(at, `expected a step of one of ${Object.keys(STEP_KINDS).join(', ')}, got ${shown(source)}`);
+      return null;
+    }
+    const fields = read(source[kind], `${at}.${kind}`, STEP_KINDS[kind]);
+    const body = Object.fromEntries(Object.entries(fields).filter(([, value]) => value !== null));
+    if (kind === 'repeat') body.steps = readProgramSteps(body.steps ?? [], `${at}.repeat.steps`);
+    const label = field(source, at, 'label', 'string|absent');
+    return label === null ? { [kind]: body } : { [kind]: body, label };
+  }).filter(Boolean);
+}
+
+// GET /api/programs: every saved program's latest version, in brief.
+export function readProgramSummaries(raw, where = 'GET /api/programs') {
+  return list(read(raw, where, SHAPES.programs).programs ?? [], `${where}.programs`).map((summary, i) => read(summary, `${where}.programs[${i}]`, SHAPES.programSummary));
+}
+
+// GET and PUT /api/programs/{name}: one version of a program, its steps in the file's shape.
+export function readProgram(raw, where = 'GET /api/programs/{name}') {
+  const program = read(raw, where, SHAPES.program);
+  return { ...program, steps: readProgramSteps(program.steps ?? [], `${where}.steps`) };
+}
+
+function readPoints(raw, where) {
+  return list(raw ?? [], where).filter((point, i) => {
+    const ok = Array.isArray(point) && point.length === 3 && point.every(KINDS.number);
+    if (!ok) reportViolation(`${where}[${i}]`, `expected [x, y, z] in mm, got ${shown(point)}`);
+    return ok;
+  });
+}
+
+// POST /api/programs/check: the whole program's time and peak current against the budget, and
+// each step (one per pass of a repeat) up to the first that fails, with the grip point's path and
+// the pose it ends in.
+export function readProgramCheck(raw, where = 'POST /api/programs/check') {
+  const check = read(raw, where, SHAPES.programCheck);
+  const steps = list(check.steps ?? [], `${where}.steps`).map((source, i) => {
+    const step = read(source, `${where}.steps[${i}]`, SHAPES.checkedStep);
+    const angles = step.end_angles_deg;
+    const anglesOk = Array.isArray(angles) && angles.length === 5 && angles.every(KINDS.number);
+    if (!anglesOk) reportViolation(`${where}.steps[${i}].end_angles_deg`, `expected 5 angles, got ${shown(angles)}`);
+    return { ...step, path_mm: readPoints(step.path_mm, `${where}.steps[${i}].path_mm`), end_angles_deg: anglesOk ? angles : null };
+  });
+  return { ...check, ok: check.ok === true, steps, failure: check.failure && read(check.failure, `${where}.failure`, SHAPES.checkFailure) };
+}
+
+// The states a run goes through, as the page words them; a state outside this table is a
+// contract violation.
+export const RUN_STATES = {
+  running: 'running',
+  pausing: 'pausing after this step',
+  paused: 'paused',
+  stopping: 'stopping after this step',
+  completed: 'completed',
+  stopped: 'stopped',
+  aborted: 'aborted',
+  error: 'failed',
+  interrupted: 'interrupted (armd stopped during it)',
+};
+
+export const ACTIVE_RUN = new Set(['running', 'pausing', 'paused', 'stopping']);
+
+// A program's run (the `program_run` topic, POST .../run and the steering answers).
+export function readProgramRun(raw, where = 'program_run') {
+  const run = read(raw, where, SHAPES.programRun);
+  if (run.state !== null && !(run.state in RUN_STATES)) reportViolation(`${where}.state`, `unknown run state ${shown(run.state)}`);
+  return run;
+}
+
+// GET /api/program-runs: the runs, newest first, and how many there are.
+export function readProgramRuns(raw, where = 'GET /api/program-runs') {
+  const runs = read(raw, where, SHAPES.programRuns);
+  return { total: runs.total ?? 0, runs: list(runs.runs ?? [], `${where}.runs`).map((run, i) => readProgramRun(run, `${where}.runs[${i}]`)) };
+}
+
+// Every error answer: {"error": {code, message, field?, step?}}, field naming the member at
+// fault, step the program's step that a run was refused for.
 export function readErrorBody(raw, where) {
   const body = read(raw, where, { error: 'object' });
-  return body.error ? read(body.error, `${where}.error`, SHAPES.error) : { code: null, message: null, field: null };
+  return body.error ? read(body.error, `${where}.error`, SHAPES.error) : { code: null, message: null, field: null, step: null };
 }

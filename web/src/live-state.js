@@ -5,7 +5,7 @@ import * as api from './api-client.js';
 import * as store from './store.js';
 import * as stream from './ws-stream.js';
 import { loadToken } from './token-store.js';
-import { readStatus, readArm, readLink, readJob, readIr, readSupply } from './contract.js';
+import { readStatus, readArm, readLink, readJob, readIr, readSupply, readProgramRun } from './contract.js';
 
 const POLL_WHILE_LIVE_MS = 3000;
 const POLL_WITHOUT_STREAM_MS = 1000;
@@ -58,5 +58,6 @@ export function startLiveState() {
   stream.onTopic('job', (data) => store.set('job', readJob(data, 'topic job')));
   stream.onTopic('ir', (data) => store.set('ir', readIr(data, 'topic ir')));
   stream.onTopic('supply', (data) => store.set('supply', readSupply(data, 'topic supply')));
+  stream.onTopic('program_run', (data) => store.set('programRun', readProgramRun(data, 'topic program_run')));
   poll();
 }

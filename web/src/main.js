@@ -23,6 +23,7 @@ import { mountCalibrationPanel, loadCalibration } from './calibration-panel.js';
 import { mountSensorPanel, loadSensorCalibration } from './sensor-panel.js';
 import { mountKeepOutPanel, loadKeepOut } from './keep-out-panel.js';
 import { mountAnalysisPanel } from './analysis-panel.js';
+import { mountProgramPanel, loadPrograms } from './program-panel.js';
 
 function loadReferenceData() {
   loadArmModel();
@@ -33,6 +34,7 @@ function loadReferenceData() {
   loadCalibration();
   loadSensorCalibration();
   loadKeepOut();
+  loadPrograms();
 }
 
 // When the server comes back (or the token is corrected) the model, poses and history may have
@@ -69,6 +71,7 @@ function start() {
   mountSensorPanel();
   mountKeepOutPanel();
   mountAnalysisPanel();
+  mountProgramPanel();
   mountFirmwarePanel();
   mountHistoryTable();
   watchControls();
@@ -83,6 +86,7 @@ function start() {
   loadCalibration();
   loadSensorCalibration();
   loadKeepOut();
+  loadPrograms();
   reloadWhenBack();
 }
 

@@ -8,7 +8,7 @@ const PROMPT_ID = 'token-prompt';
 
 export function showError(action, error) {
   if (error?.status === 401) return;
-  const code = error?.code ? ` (${error.code}${error.field ? `, field ${error.field}` : ''})` : '';
+  const code = error?.code ? ` (${error.code}${error.field ? `, field ${error.field}` : ''}${error.step ? `, step ${error.step}` : ''})` : '';
   const message = error?.message ?? String(error);
   push('error', `${action}: ${message}${code}`);
 }

@@ -4,7 +4,7 @@ import * as store from './store.js';
 import { loadToken } from './token-store.js';
 import { showError } from './notices.js';
 
-const TOPICS = ['ir', 'joints', 'link', 'job', 'object', 'carried_object', 'firmware', 'sensor_sweep', 'supply'];
+const TOPICS = ['ir', 'joints', 'link', 'job', 'object', 'carried_object', 'firmware', 'sensor_sweep', 'supply', 'program_run'];
 // Above the GP2Y0A21's ~26 Hz, so the IR chart gets every reading the sensor makes.
 const MAX_RATE_HZ = 50;
 const FIRST_RETRY_MS = 500;

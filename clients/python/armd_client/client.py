@@ -2,21 +2,24 @@
 
 Every request carries the token; the ones that move the arm also the control lease, taken with
 take_lease() or for a block with control(). Every refusal is an ArmdError with the server's status,
-code, message and, where it names them, the field at fault or the keep-out zone and link.
+code, message and, where it names them, the field at fault, the program step, or the keep-out zone
+and link.
 """
 from __future__ import annotations
 
 import contextlib
 import json
+import pathlib
 import time
 import urllib.error
 import urllib.parse
 import urllib.request
-from typing import Any, Iterator, Optional, Sequence
+from typing import Any, Iterator, Optional, Sequence, Union
 
 from . import models
 
 TERMINAL_JOB_STATES = ("completed", "stopped", "aborted", "error", "interrupted")
+TERMINAL_RUN_STATES = ("completed", "stopped", "aborted", "error", "interrupted")
 
 
 class ArmdError(Exception):
@@ -32,6 +35,11 @@ class ArmdError(Exception):
     @property
     def field(self) -> Optional[str]:
         return self.details.get("field")
+
+    @property
+    def step(self) -> Optional[str]:
+        """The program step at fault, addressed as "3.2" (docs/programs.md)."""
+        return self.details.get("step")
 
     @property
     def zone(self) -> Optional[str]:
@@ -190,6 +198,90 @@ class Client:
 
     def remove_zone(self, name: str) -> models.KeepOut:
         return self.request("DELETE", f"/api/keep-out/zones/{urllib.parse.quote(name)}")
+
+    # Programs (docs/programs.md): saved versioned on the server, checked, run step by step.
+    def list_programs(self) -> list[models.ProgramSummary]:
+        return self.request("GET", "/api/programs")["programs"]
+
+    def get_program(self, name: str, version: Optional[int] = None) -> models.Program:
+        return self.request("GET", _program_path(name), query={"version": version})
+
+    def save_program(self, name: str, steps: Sequence[dict[str, Any]], description: str = "") -> models.Program:
+        """Saves a new version (lease)."""
+        return self.request("PUT", _program_path(name), {"description": description, "steps": list(steps)})
+
+    def delete_program(self, name: str) -> None:
+        self.request("DELETE", _program_path(name))
+
+    def program_versions(self, name: str) -> list[models.ProgramSummary]:
+        """Newest first."""
+        return self.request("GET", _program_path(name) + "/versions")["versions"]
+
+    def check_program(self, document: dict[str, Any]) -> models.ProgramCheck:
+        """A program file's document, or a saved Program (its version and saved_at are left out).
+        A failing step is in the answer's "failure", not raised; only a malformed document raises."""
+        body = {key: document[key] for key in ("name", "description", "steps") if key in document}
+        return self.request("POST", "/api/programs/check", body)
+
+    def run_program(self, name: str, version: Optional[int] = None, step_mode: bool = False) -> models.ProgramRun:
+        body: dict[str, Any] = {"step_mode": step_mode}
+        if version is not None:
+            body["version"] = version
+        return self.request("POST", _program_path(name) + "/run", body)
+
+    def current_program_run(self) -> models.ProgramRun:
+        return self.request("GET", "/api/program-runs/current")
+
+    def program_run(self, run_id: int) -> models.ProgramRun:
+        return self.request("GET", f"/api/program-runs/{run_id}")
+
+    def program_runs(self, limit: int = 20, offset: int = 0) -> models.ProgramRunPage:
+        return self.request("GET", "/api/program-runs", query={"limit": limit, "offset": offset})
+
+    def pause_program_run(self) -> models.ProgramRun:
+        return self.request("POST", "/api/program-runs/current/pause")
+
+    def resume_program_run(self) -> models.ProgramRun:
+        """In step mode: runs the next step."""
+        return self.request("POST", "/api/program-runs/current/resume")
+
+    def stop_program_run(self) -> models.ProgramRun:
+        """Stops after the current step."""
+        return self.request("POST", "/api/program-runs/current/stop")
+
+    def abort_program_run(self) -> models.ProgramRun:
+        """Holds the arm now."""
+        return self.request("POST", "/api/program-runs/current/abort")
+
+    def wait_for_program_run(self, run_id: Optional[int] = None, timeout_s: float = 600.0,
+                             every_s: float = 0.25) -> models.ProgramRun:
+        """Polls the run (the current one without run_id) until it has ended; its final state.
+        Raises TimeoutError past timeout_s."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            run = self.program_run(run_id) if run_id is not None else self.current_program_run()
+            if run["state"] in TERMINAL_RUN_STATES:
+                return run
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"program run {run['id']} still {run['state']} after {timeout_s} s")
+            time.sleep(every_s)
+
+    def import_program_file(self, path: Union[str, pathlib.Path]) -> models.Program:
+        """Saves the program a file holds under the file's own "name" (lease)."""
+        document = json.loads(pathlib.Path(path).read_text())
+        return self.request("PUT", _program_path(document["name"]), document)
+
+    def export_program_file(self, name: str, path: Union[str, pathlib.Path],
+                            version: Optional[int] = None) -> models.Program:
+        """Writes the program (its latest version without one) in the file format: name, description, steps."""
+        program = self.get_program(name, version)
+        document = {"name": program["name"], "description": program["description"], "steps": program["steps"]}
+        pathlib.Path(path).write_text(json.dumps(document, indent=2) + "\n")
+        return program
+
+
+def _program_path(name: str) -> str:
+    return "/api/programs/" + urllib.parse.quote(name, safe="")
 
 
 def _filters(filters: dict[str, Any]) -> dict[str, Any]:

@@ -110,6 +110,9 @@ class CarriedObject(TypedDict):
     phase: Literal['picked', 'carrying', 'releasing']
 
 
+CheckedStep = TypedDict('CheckedStep', {'duration_s': 'float', 'end_angles_deg': 'list[float]', 'end_gripper_mm': 'float', 'exact': 'bool', 'kind': 'str', 'label': 'NotRequired[str]', 'pass': 'list[int]', 'path_mm': 'list[list[float]]', 'peak_ma': 'float', 'start_s': 'float', 'step': 'str'})
+
+
 class Counts(TypedDict):
     dropped: int
     flagged: int
@@ -401,6 +404,56 @@ class Poses(TypedDict):
     thresholds: PosesThresholds
 
 
+class Program(TypedDict):
+    description: str
+    name: str
+    saved_at: str
+    steps: list[ProgramStep]
+    version: int
+
+
+ProgramCheckFailure = TypedDict('ProgramCheckFailure', {'code': 'str', 'link': 'NotRequired[str]', 'message': 'str', 'pass': 'list[int]', 'step': 'str', 'zone': 'NotRequired[str]'})
+
+
+class ProgramCheck(TypedDict):
+    budget_ma: float
+    duration_s: float
+    failure: Union[ProgramCheckFailure, None]
+    ok: bool
+    peak_ma: float
+    steps: list[CheckedStep]
+
+
+class ProgramList(TypedDict):
+    programs: list[ProgramSummary]
+
+
+ProgramRun = TypedDict('ProgramRun', {'ended_at': 'Union[str, None]', 'id': 'int', 'message': 'str', 'pass': 'list[int]', 'program': 'str', 'started_at': 'str', 'state': "Literal['running', 'pausing', 'paused', 'stopping', 'completed', 'stopped', 'aborted', 'error', 'interrupted']", 'step': 'Union[str, None]', 'step_mode': 'bool', 'steps': 'NotRequired[list[RunStep]]', 'steps_done': 'int', 'steps_total': 'int', 'version': 'int'})
+
+
+class ProgramRunPage(TypedDict):
+    runs: list[ProgramRun]
+    total: int
+
+
+ProgramStepEvent = TypedDict('ProgramStepEvent', {'at': 'str', 'event': "Literal['start', 'end']", 'kind': 'str', 'message': 'NotRequired[str]', 'outcome': "NotRequired[Literal['done', 'failed', 'cancelled']]", 'pass': 'list[int]', 'run_id': 'int', 'step': 'str'})
+
+
+class ProgramSummary(TypedDict):
+    description: str
+    name: str
+    saved_at: str
+    step_count: int
+    version: int
+
+
+class ProgramVersions(TypedDict):
+    versions: list[ProgramSummary]
+
+
+RunStep = TypedDict('RunStep', {'ended_at': 'Union[str, None]', 'job_id': 'Union[int, None]', 'kind': 'str', 'message': 'str', 'outcome': "Union[Literal['done', 'failed', 'cancelled'], None]", 'pass': 'list[int]', 'started_at': 'str', 'step': 'str'})
+
+
 class SensorSweepError(TypedDict):
     code: str
     message: str
@@ -658,6 +711,20 @@ class WsObject(TypedDict):
     seq: int
     t: float
     topic: Literal['object']
+
+
+class WsProgramRun(TypedDict):
+    data: ProgramRun
+    seq: int
+    t: float
+    topic: Literal['program_run']
+
+
+class WsProgramStep(TypedDict):
+    data: ProgramStepEvent
+    seq: int
+    t: float
+    topic: Literal['program_step']
 
 
 class WsReplyAuthOk(TypedDict):

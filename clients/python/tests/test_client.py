@@ -1,6 +1,7 @@
 """The client against a real `armd serve --sim`, as a user's script would use it: the models up to
 date with the server's document, a move, a keep-out refusal read from the error, a sort job run
-from a script and its objects read back from the history, the lease's rules.
+from a script and its objects read back from the history, the lease's rules, a program saved,
+checked, run, exported and imported, and a program's check failing on a keep-out zone.
 
 ARMD_BIN names the armd program; the server gets its own directory, port, config copy and
 database, and is stopped at the end.
@@ -21,6 +22,7 @@ sys.path.insert(0, str(HERE.parent))
 
 import generate_models  # noqa: E402
 from armd_client import ArmdError, Client  # noqa: E402
+from armd_client.client import TERMINAL_RUN_STATES  # noqa: E402
 
 REPO = HERE.parents[2]
 
@@ -130,6 +132,74 @@ class ClientAgainstTheSimulatedArm(unittest.TestCase):
         with self.assertRaises(ArmdError) as bad:
             self.arm.objects(min_height_mm="tall")
         self.assertEqual((bad.exception.status, bad.exception.field), (400, "min_height_mm"))
+
+    def test_a_script_saves_checks_and_runs_a_program(self):
+        steps = [
+            {"move_joints": {"angles_deg": [0, 60, -60, -45, 0], "gripper_mm": 30}, "label": "over the area"},
+            {"gripper": {"action": "close"}},
+            {"wait": {"duration_s": 0.3}},
+            {"move_joints": {"angles_deg": [10, 90, -90, 0, 0]}},
+        ]
+        with self.arm.control():
+            # Every servo commanded first: a servo's first move is one jump to its target, timed as none.
+            self.arm.move_joints([0, 90, -90, 0, 0], gripper_mm=30)
+            saved = self.arm.save_program("script-demo", steps, description="from a script")
+            check = self.arm.check_program(saved)
+            self.assertTrue(check["ok"], check["failure"])
+            self.assertEqual([step["step"] for step in check["steps"]], ["1", "2", "3", "4"])
+            for step in check["steps"]:
+                self.assertGreater(step["duration_s"], 0, step)
+            run = self.arm.run_program("script-demo")
+            done = self.arm.wait_for_program_run(run["id"], timeout_s=120)
+            self.assertEqual((done["state"], done["steps_done"]), ("completed", 4), done)
+            self.assertEqual([step["outcome"] for step in self.arm.program_run(run["id"])["steps"]], ["done"] * 4)
+            with tempfile.TemporaryDirectory() as kept:
+                exported = pathlib.Path(kept) / "script-demo.json"
+                self.arm.export_program_file("script-demo", exported)
+                again = self.arm.import_program_file(exported)
+        self.assertEqual(again["version"], saved["version"] + 1)
+        self.assertEqual(again["steps"], saved["steps"])
+        self.assertIn(run["id"], [listed["id"] for listed in self.arm.program_runs()["runs"]])
+        self.assertEqual([v["version"] for v in self.arm.program_versions("script-demo")][:2],
+                         [again["version"], saved["version"]])
+
+    def test_a_program_in_step_mode_runs_one_step_per_resume(self):
+        with self.arm.control():
+            self.arm.save_program("stepwise", [{"wait": {"duration_s": 0.2}}, {"wait": {"duration_s": 0.2}}])
+            run = self.arm.run_program("stepwise", step_mode=True)
+            resumed = 0
+            deadline = time.monotonic() + 60
+            while run["state"] not in TERMINAL_RUN_STATES:
+                self.assertLess(time.monotonic(), deadline, run)
+                if run["state"] == "paused":
+                    self.assertEqual(run["steps_done"], resumed)
+                    run = self.arm.resume_program_run()
+                    resumed += 1
+                else:
+                    time.sleep(0.05)
+                    run = self.arm.current_program_run()
+            done = self.arm.wait_for_program_run()
+        self.assertEqual((done["id"], done["state"], done["steps_done"], resumed), (run["id"], "completed", 2, 2))
+
+    def test_a_program_into_a_keep_out_zone_fails_its_check_naming_the_step(self):
+        steps = [{"move_pose": {"x_mm": 200, "y_mm": 0, "z_mm": 120, "pitch_deg": -90}},
+                 {"move_pose": {"x_mm": 200, "y_mm": 0, "z_mm": 70, "pitch_deg": -90}, "label": "down"}]
+        with self.arm.control():
+            self.arm.move_pose(200, 0, 120, -90)
+            self.arm.save_program("into-the-shelf", steps)
+            self.arm.put_zone("shelf", [150, -60, 30], [260, 60, 50])
+            try:
+                check = self.arm.check_program({"steps": steps})
+                with self.assertRaises(ArmdError) as refused:
+                    self.arm.run_program("into-the-shelf")
+            finally:
+                self.arm.remove_zone("shelf")
+        self.assertFalse(check["ok"])
+        self.assertEqual((check["failure"]["step"], check["failure"]["code"], check["failure"]["zone"]),
+                         ("2", "keep_out", "shelf"))
+        self.assertEqual(check["steps"][-1]["step"], "2")
+        self.assertEqual((refused.exception.status, refused.exception.code, refused.exception.step),
+                         (422, "keep_out", "2"))
 
 
 if __name__ == "__main__":
