@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "arm/kinematics.hpp"
+#include "arm/statics.hpp"
 #include "motion/joint_move.hpp"
 #include "motion/keep_out_path.hpp"
 #include "programs/step_plan.hpp"
@@ -15,26 +16,35 @@ namespace {
 // Points drawn per group of a plan: enough for the page to show a joint move's arc.
 constexpr int kSamplesPerGroup = 4;
 
-Eigen::Vector3d grip_point(const arm::ArmConfig& arm, const arm::JointVector& q) {
-    return arm::grip_frame(arm.geometry, q).translation();
-}
-
-// The grip point through the plan's groups, each a straight line in joint space between the
-// pulses before and after it (true of every form a guarded plan runs in but the overlapping one,
-// which is drawn as if its groups ran in turn).
-std::vector<Eigen::Vector3d> grip_path(const arm::ArmConfig& arm, motion::ChannelPulses pulses,
-                                       const motion::MotionPlan& plan, const motion::ArmState& from) {
-    std::vector<Eigen::Vector3d> path{grip_point(arm, from.q)};
+// The arm through the plan's groups, each a straight line in joint space between the pulses
+// before and after it (true of every form a guarded plan runs in but the overlapping one, which
+// is sampled as if its groups ran in turn).
+std::vector<arm::JointVector> joint_path(const arm::ArmConfig& arm, motion::ChannelPulses pulses,
+                                         const motion::MotionPlan& plan, const motion::ArmState& from) {
+    std::vector<arm::JointVector> path{from.q};
     arm::JointVector before = from.q;
     for (const auto& step : plan.steps) {
         for (const auto& target : step.targets) pulses[static_cast<std::size_t>(target.channel)] = target.pulse_us;
         if (std::find(pulses.begin(), pulses.end(), 0) != pulses.end()) continue;
         const arm::JointVector after = motion::commanded_angles(arm, pulses);
         for (int k = 1; k <= kSamplesPerGroup; ++k)
-            path.push_back(grip_point(arm, before + (after - before) * (static_cast<double>(k) / kSamplesPerGroup)));
+            path.push_back(before + (after - before) * (static_cast<double>(k) / kSamplesPerGroup));
         before = after;
     }
     return path;
+}
+
+// The grip point and the servos' load along the sampled path.
+void describe_path(const arm::ArmConfig& arm, const std::vector<arm::JointVector>& path, CheckedStep& out) {
+    out.path_m.clear();
+    for (const auto& q : path) {
+        out.path_m.push_back(arm::grip_frame(arm.geometry, q).translation());
+        const auto loads = arm::torque_loads(arm, q, 0.0);
+        for (int j = 0; j < arm::kJointCount; ++j) {
+            const double share = loads[static_cast<std::size_t>(j)].ratio();
+            if (share > out.torque_share) out.torque_share = share, out.torque_joint = j;
+        }
+    }
 }
 
 void commanded(motion::ChannelPulses& pulses, const motion::MotionPlan& plan) {
@@ -62,6 +72,8 @@ public:
             checked.end = state_;
             result_.duration_s += checked.duration_s;
             result_.peak_ma = std::max(result_.peak_ma, checked.peak_ma);
+            if (checked.torque_share > result_.torque_share)
+                result_.torque_share = checked.torque_share, result_.torque_joint = checked.torque_joint;
             result_.steps.push_back(std::move(checked));
             if (!done) {
                 result_.failure = StepFailure{flat.address, flat.pass, done.error()};
@@ -78,7 +90,7 @@ private:
             if (!plan) return plan.error();
             return run_plan(std::move(*plan), out);
         }
-        out.path_m = {grip_point(model_.arm, state_.q)};
+        describe_path(model_.arm, {state_.q}, out);
         if (const auto* wait = std::get_if<Wait>(&step.action)) out.duration_s = wait->duration_s;
         if (const auto* wait = std::get_if<WaitIr>(&step.action)) {
             out.duration_s = wait->timeout_s;
@@ -119,7 +131,7 @@ private:
         if (!safe) return safe.error();
         out.duration_s = safe->duration_s();
         out.peak_ma = motion::peak_draw_ma(model_, *safe);
-        out.path_m = grip_path(model_.arm, pulses_, *safe, state_);
+        describe_path(model_.arm, joint_path(model_.arm, pulses_, *safe, state_), out);
         if (out.peak_ma > model_.budget_ma)
             return make_error("over_budget", "the servos moving together draw " + std::to_string(out.peak_ma) +
                                                  " mA, over the supply's " + std::to_string(model_.budget_ma) + " mA");

@@ -31,6 +31,10 @@ struct CheckedStep {
     double duration_s = 0.0;
     bool exact = true;       // false: a wait on the sensor (at most its timeout), a sort cycle (its move to the measure pose)
     int peak_ma = 0;
+    // The most any servo holds along the step, unloaded, as a share of its rating (the paper's
+    // torque table along the path), and which joint that is.
+    double torque_share = 0.0;
+    int torque_joint = 0;
     std::vector<Eigen::Vector3d> path_m;   // the grip point along the step, in base coordinates
     motion::ArmState end;
 };
@@ -47,6 +51,8 @@ struct ProgramCheck {
     double duration_s = 0.0;
     int peak_ma = 0;
     int budget_ma = 0;
+    double torque_share = 0.0;   // the most of any step, and its joint
+    int torque_joint = 0;
 };
 
 ProgramCheck check_program(const motion::MotionModel& model, const sorting::SortingConfig& config,

@@ -334,6 +334,10 @@ json program_steps() {
     return {{"oneOf", kinds}};
 }
 
+json torque_share() {
+    return with_description(number(), "the most any servo holds along the way, unloaded, as a share of its rating");
+}
+
 json run_state() {
     return text({"running", "pausing", "paused", "stopping", "completed", "stopped", "aborted", "error", "interrupted"});
 }
@@ -352,11 +356,13 @@ void add_programs(api::Router& r) {
                          {"kind", string()}, optional("label", string()), {"start_s", number("s")},
                          {"duration_s", number("s")},
                          {"exact", with_description(boolean(), "false: a sensor wait's timeout, a sort cycle's move to its measure pose")},
-                         {"peak_ma", number("mA")}, {"path_mm", array(array(number("mm"), 3))},
+                         {"peak_ma", number("mA")}, {"torque_share", torque_share()}, {"torque_joint", string()},
+                         {"path_mm", array(array(number("mm"), 3))},
                          {"end_angles_deg", array(number("deg"), 5)}, {"end_gripper_mm", number("mm")}}));
     r.add_schema("ProgramCheck",
                  object({{"ok", boolean()}, {"duration_s", number("s")}, {"peak_ma", number("mA")},
-                         {"budget_ma", number("mA")}, {"steps", array(ref("CheckedStep"))},
+                         {"budget_ma", number("mA")}, {"torque_share", torque_share()}, {"torque_joint", string()},
+                         {"steps", array(ref("CheckedStep"))},
                          {"failure", nullable(object({{"step", string()}, {"pass", array(integer())}, {"code", string()},
                                                       {"message", string()}, optional("zone", string()),
                                                       optional("link", string())}))}}));

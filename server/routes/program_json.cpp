@@ -2,6 +2,7 @@
 
 #include "common/time_text.hpp"
 #include "common/units.hpp"
+#include "arm/joint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,13 +24,16 @@ std::int64_t step_count(const std::string& steps_json) {
     return steps.is_array() ? static_cast<std::int64_t>(steps.size()) : 0;
 }
 
+std::string joint_name(int joint) { return std::string(arm::kJointNames[static_cast<std::size_t>(joint)]); }
+
 json checked_step_json(const programs::CheckedStep& s) {
     json path = json::array();
     for (const auto& p : s.path_m) path.push_back(millimetres(p));
     json angles = json::array();
     for (int i = 0; i < arm::kJointCount; ++i) angles.push_back(s.end.q[i] / kDeg);
     json out = {{"step", s.address}, {"pass", s.pass}, {"kind", s.kind}, {"start_s", s.start_s},
-                {"duration_s", s.duration_s}, {"exact", s.exact}, {"peak_ma", s.peak_ma}, {"path_mm", path},
+                {"duration_s", s.duration_s}, {"exact", s.exact}, {"peak_ma", s.peak_ma},
+                {"torque_share", s.torque_share}, {"torque_joint", joint_name(s.torque_joint)}, {"path_mm", path},
                 {"end_angles_deg", angles}, {"end_gripper_mm", s.end.gripper_width_m * 1000}};
     if (!s.label.empty()) out["label"] = s.label;
     return out;
@@ -57,7 +61,8 @@ json program_check_json(const programs::ProgramCheck& check) {
     json steps = json::array();
     for (const auto& s : check.steps) steps.push_back(checked_step_json(s));
     return {{"ok", !check.failure}, {"duration_s", check.duration_s}, {"peak_ma", check.peak_ma},
-            {"budget_ma", check.budget_ma}, {"steps", steps},
+            {"budget_ma", check.budget_ma}, {"torque_share", check.torque_share},
+            {"torque_joint", joint_name(check.torque_joint)}, {"steps", steps},
             {"failure", check.failure ? failure_json(*check.failure) : json(nullptr)}};
 }
 

@@ -64,11 +64,14 @@ test('the Load and power panel follows the arm: torques, the payload, the supply
   await page.locator('#pose-y').fill('0');
   await page.locator('#pose-z').fill('100');
   await page.locator('#pose-pitch').fill('-90');
+  // Planned before it is asked for: the next move's figure against the budget.
+  await page.locator('#supply-next', { hasText: /^the typed pose: a \d+\.\d\d s move planned to peak at \d+ mA \(\d+ % of the budget\)$/ }).waitFor();
   await page.locator('#pose-move').click();
   await page.locator('#arm-target', { hasText: 'inside the workspace' }).waitFor();
   await page.locator('#analysis-panel').scrollIntoViewIfNeeded();
   await screenshot(page, 'analysis-panel');
   await page.locator('#pose-x').fill('900');
+  await page.locator('#supply-next', { hasText: /^the typed pose cannot be moved to: .*\(out_of_reach\)$/ }).waitFor();
   await page.locator('#pose-move').click();
   await page.locator('#arm-target', { hasText: 'outside the workspace — unreachable' }).waitFor();
   await page.locator('#workspace-show').uncheck();

@@ -145,9 +145,9 @@ async function teachCheckAndRun(visitor) {
   assert.equal(saved.steps[1].wait.duration_s, 2);
 
   await page.locator('#program-check').click();
-  await page.locator('#program-check-summary[data-ok="true"]', { hasText: /^Checked: \d+\.\d s in all; peak \d+ mA of the \d+ mA budget \(\d+ %\)\.$/ }).waitFor();
+  await page.locator('#program-check-summary[data-ok="true"]', { hasText: /^Checked: \d+\.\d s in all; peak \d+ mA of the \d+ mA budget \(\d+ %\), \d+ % of the [a-z ]+ servo's rating\.$/ }).waitFor();
   for (const step of ['1', '2', '3', '4']) {
-    await page.locator(`#program-steps li[data-step="${step}"] > .step-check`, { hasText: /^\d+\.\d s · peak \d+ mA$/ }).waitFor();
+    await page.locator(`#program-steps li[data-step="${step}"] > .step-check`, { hasText: /^\d+\.\d s · peak \d+ mA · \d+ % of the [a-z ]+ servo's rating$/ }).waitFor();
   }
   const points = Number((await page.locator('#arm-program').textContent()).match(/\((\d+) points\)/)?.[1]);
   assert.ok(points > 3, `the path has its points drawn (${points})`);

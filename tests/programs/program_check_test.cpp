@@ -61,6 +61,13 @@ TEST_F(ProgramCheckTest, ATimelineCarriesThePoseFromStepToStep) {
         EXPECT_FALSE(step.path_m.empty());
     }
     EXPECT_NEAR(result.duration_s, total, 1e-9);
+    // The paper's torque table along the way: some servo holds a real share of its rating, none
+    // more than all of it at these poses, and the program's figure is its steps' most.
+    EXPECT_GT(result.torque_share, 0.05);
+    EXPECT_LE(result.torque_share, 1.0);
+    double most = 0;
+    for (const auto& step : result.steps) most = std::max(most, step.torque_share);
+    EXPECT_EQ(result.torque_share, most);
     EXPECT_GT(result.steps[0].duration_s, 0.1);
     EXPECT_NEAR(result.steps[0].end.q[1], 60 * kDeg, 1e-3);
     // The line ends where it was asked to, from where the joint move left the arm.

@@ -68,7 +68,24 @@ function showSupply(supply) {
     : `latest move planned to peak at ${fmt(supply.planned_peak_ma, 0, 'mA')} (${fmt(supply.planned_peak_ma / supply.budget_ma * 100, 0)} % of the budget)`;
 }
 
+// The typed pose's move, planned by the server from where the arm is now.
+function showNextMove(next) {
+  const line = $('#supply-next');
+  if (!next) {
+    line.textContent = 'type a pose in Move to pose to see its move planned';
+    return;
+  }
+  const { check } = next;
+  if (check.failure) {
+    line.textContent = `the typed pose cannot be moved to: ${check.failure.message} (${check.failure.code})`;
+    return;
+  }
+  line.textContent = `the typed pose: a ${fmt(check.duration_s, 2, 's')} move planned to peak at ${fmt(check.peak_ma, 0, 'mA')} (${fmt(check.peak_ma / check.budget_ma * 100, 0)} % of the budget)`;
+}
+
 export function mountAnalysisPanel() {
+  store.on('nextMove', showNextMove);
+  showNextMove(null);
   store.on('joints', scheduleStatics);
   store.on('supply', showSupply);
   const toggle = $('#workspace-show');

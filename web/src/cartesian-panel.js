@@ -3,8 +3,15 @@
 // beside the controls, and the 3D view marks the target either way.
 import { $, el, fmt } from './dom.js';
 import * as store from './store.js';
+import * as api from './api-client.js';
 import { commandWithReason } from './command.js';
 import { refreshControls } from './controls.js';
+import { readProgramCheck } from './contract.js';
+
+// The typed pose is planned (never moved to) as the operator types, for the supply's figure of
+// the next move: a one-step program's check is the server's plan of exactly that move.
+const PLAN_AFTER_MS = 300;
+let planTimer = null;
 
 const AXES = [
   { key: 'x', label: 'x', field: 'dx_mm', unit: 'mm', pose: 'x_mm' },
@@ -71,6 +78,38 @@ function showPose(pose) {
   for (const axis of AXES) $(`#pose-now-${axis.key}`).textContent = fmt(pose?.[axis.pose], 1);
 }
 
+function typedPose() {
+  const pose = {
+    x_mm: Number($('#pose-x').value),
+    y_mm: Number($('#pose-y').value),
+    z_mm: Number($('#pose-z').value),
+    pitch_deg: Number($('#pose-pitch').value),
+  };
+  const filled = ['#pose-x', '#pose-y', '#pose-z', '#pose-pitch'].every((id) => $(id).value !== '');
+  return filled && Object.values(pose).every(Number.isFinite) ? pose : null;
+}
+
+async function planTypedPose() {
+  const pose = typedPose();
+  if (!pose) {
+    store.set('nextMove', null);
+    return;
+  }
+  try {
+    const check = readProgramCheck(await api.post('/api/programs/check', { steps: [{ move_pose: pose }] }));
+    store.set('nextMove', { pose, check });
+  } catch (error) {
+    // Not planned (the link or the token away): no figure rather than a stale one.
+    store.set('nextMove', null);
+    if (error.status !== 0 && error.status !== 401) throw error;
+  }
+}
+
+function schedulePlan() {
+  clearTimeout(planTimer);
+  planTimer = setTimeout(() => planTypedPose().catch(() => {}), PLAN_AFTER_MS);
+}
+
 function fillFromCurrent() {
   const pose = store.get('pose') ?? {};
   $('#pose-x').value = fmt(pose.x_mm, 1).replace('—', '');
@@ -82,7 +121,11 @@ function fillFromCurrent() {
 export function mountCartesianPanel() {
   $('#cartesian-rows').replaceChildren(...AXES.map(axisRow));
   $('#pose-form').addEventListener('submit', moveToPose);
-  $('#pose-fill').addEventListener('click', fillFromCurrent);
+  $('#pose-fill').addEventListener('click', () => {
+    fillFromCurrent();
+    schedulePlan();
+  });
+  $('#pose-form').addEventListener('input', schedulePlan);
   store.on('pose', showPose);
   refreshControls();
 }

@@ -402,13 +402,19 @@ function showCheck() {
   meter.max = check.budget_ma;
   meter.high = check.budget_ma * 0.9;
   meter.value = Math.min(check.peak_ma, check.budget_ma);
-  const peak = `peak ${fmt(check.peak_ma, 0, 'mA')} of the ${fmt(check.budget_ma, 0, 'mA')} budget (${fmt((check.peak_ma / check.budget_ma) * 100, 0)} %)`;
+  const peak = `peak ${fmt(check.peak_ma, 0, 'mA')} of the ${fmt(check.budget_ma, 0, 'mA')} budget (${fmt((check.peak_ma / check.budget_ma) * 100, 0)} %), ${torqueText(check)}`;
   const failure = check.failure;
   summary.dataset.ok = String(check.ok);
   summary.textContent = check.ok
     ? `Checked: ${fmt(check.duration_s, 1, 's')} in all; ${peak}.`
     : `Fails at step ${failure?.step ?? '?'}${passText(failure?.pass)}: ${failure?.message ?? 'no reason given'} (${failure?.code ?? '?'}). Up to there: ${fmt(check.duration_s, 1, 's')}; ${peak}.`;
   markSteps();
+}
+
+// The paper's torque table along the way: the servo nearest its rating.
+function torqueText(figures) {
+  const joint = (JOINT_LABELS[figures.torque_joint] ?? figures.torque_joint).toLowerCase();
+  return `${fmt(figures.torque_share * 100, 0)} % of the ${joint} servo's rating`;
 }
 
 // A repeat's time: its steps', every pass.
@@ -422,9 +428,10 @@ function repeatText(address) {
 function timeText(entries) {
   const seconds = entries.reduce((sum, entry) => sum + entry.duration_s, 0);
   const peak = Math.max(...entries.map((entry) => entry.peak_ma));
+  const heaviest = entries.reduce((most, entry) => (entry.torque_share > most.torque_share ? entry : most));
   const inexact = entries.some((entry) => !entry.exact) ? ` (${INEXACT[entries[0].kind] ?? 'estimated'})` : '';
   const time = entries.length === 1 ? fmt(seconds, 1, 's') : `${entries.length} passes, ${fmt(seconds, 1, 's')} in all`;
-  return `${time}${inexact} · peak ${fmt(peak, 0, 'mA')}`;
+  return `${time}${inexact} · peak ${fmt(peak, 0, 'mA')} · ${torqueText(heaviest)}`;
 }
 
 // Each step's time from the check, the failing or refused step with its reason, the running step.

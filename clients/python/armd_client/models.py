@@ -110,7 +110,7 @@ class CarriedObject(TypedDict):
     phase: Literal['picked', 'carrying', 'releasing']
 
 
-CheckedStep = TypedDict('CheckedStep', {'duration_s': 'float', 'end_angles_deg': 'list[float]', 'end_gripper_mm': 'float', 'exact': 'bool', 'kind': 'str', 'label': 'NotRequired[str]', 'pass': 'list[int]', 'path_mm': 'list[list[float]]', 'peak_ma': 'float', 'start_s': 'float', 'step': 'str'})
+CheckedStep = TypedDict('CheckedStep', {'duration_s': 'float', 'end_angles_deg': 'list[float]', 'end_gripper_mm': 'float', 'exact': 'bool', 'kind': 'str', 'label': 'NotRequired[str]', 'pass': 'list[int]', 'path_mm': 'list[list[float]]', 'peak_ma': 'float', 'start_s': 'float', 'step': 'str', 'torque_joint': 'str', 'torque_share': 'float'})
 
 
 class Counts(TypedDict):
@@ -422,6 +422,8 @@ class ProgramCheck(TypedDict):
     ok: bool
     peak_ma: float
     steps: list[CheckedStep]
+    torque_joint: str
+    torque_share: float
 
 
 class ProgramList(TypedDict):
