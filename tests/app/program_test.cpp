@@ -73,6 +73,14 @@ TEST_F(Programs, ARunIsCheckedThenFollowedByTheArmAndRecorded) {
     EXPECT_EQ(run["state"], "completed") << run.dump();
     ASSERT_EQ(run["steps"].size(), 3u);
     for (const auto& step : run["steps"]) EXPECT_EQ(step["outcome"], "done") << step.dump();
+    // A loaded servo lags its commanded pulse a little past the board's report that its ramp is done.
+    EXPECT_TRUE(eventually([&] {
+        const json sim = server().get("/api/sim").json();
+        for (const auto& servo : sim["servos"]) {
+            if (servo["moving"].get<bool>()) return false;
+        }
+        return true;
+    }));
     const auto truth = server().get("/api/sim").json()["joints_deg"];
     EXPECT_NEAR(truth[0].get<double>(), -20, 1.5);
     EXPECT_NEAR(truth[4].get<double>(), 10, 1.5);

@@ -4,7 +4,9 @@
 // step sorts one object under a job of its own. Tests wait on the run's own events.
 #include <gtest/gtest.h>
 
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/this_coro.hpp>
+#include <boost/asio/use_awaitable.hpp>
 
 #include "programs/program_service.hpp"
 #include "sorting/cancel_token.hpp"
@@ -68,6 +70,21 @@ void save(ProgramService& service, const std::string& name, const json& steps) {
     ASSERT_TRUE(service.save(name, {{"steps", steps}}).ok());
 }
 
+// The simulated servos come to rest a little after the board reports their ramps done: a loaded
+// servo lags its commanded pulse, as a real one does.
+boost::asio::awaitable<void> settled(Stack& stack) {
+    boost::asio::steady_timer tick(co_await boost::asio::this_coro::executor);
+    for (int poll = 0; poll < 1000; ++poll) {
+        const json truth = stack.truth();
+        bool moving = false;
+        for (const auto& servo : truth["servos"]) moving = moving || servo["moving"].get<bool>();
+        if (!moving) co_return;
+        tick.expires_after(10ms);
+        co_await tick.async_wait(boost::asio::use_awaitable);
+    }
+    ADD_FAILURE() << "the simulated servos did not come to rest";
+}
+
 double truth_angle(Stack& stack, int joint) { return stack.truth()["joints_deg"][static_cast<std::size_t>(joint)].get<double>(); }
 
 TEST(ProgramRun, TheArmFollowsTheStepsAndEveryStepIsRecorded) {
@@ -85,6 +102,7 @@ TEST(ProgramRun, TheArmFollowsTheStepsAndEveryStepIsRecorded) {
             const auto ended = co_await watch.ended();
             EXPECT_EQ(ended.state, JobState::completed) << ended.message;
             EXPECT_EQ(ended.steps_done, 7);
+            co_await settled(stack);
             // Where the last step put it, as the simulator's protractor reads it.
             EXPECT_NEAR(truth_angle(stack, 0), -20, 1.5);
             EXPECT_NEAR(truth_angle(stack, 2), -90, 1.5);
