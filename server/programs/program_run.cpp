@@ -21,6 +21,11 @@ JobState final_state(const Error& e) {
     return JobState::error;
 }
 
+std::chrono::steady_clock::time_point seconds_from_now(double seconds) {
+    return std::chrono::steady_clock::now() +
+           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 std::string pass_text(const std::vector<int>& pass) { return nlohmann::json(pass).dump(); }
 
 }  // namespace
@@ -150,8 +155,7 @@ awaitable<Status> ProgramRun::execute(const Step& step, store::ProgramRunStep& r
 }
 
 awaitable<Status> ProgramRun::wait(double seconds) {
-    const auto until = std::chrono::steady_clock::now() +
-                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+    const auto until = seconds_from_now(seconds);
     while (std::chrono::steady_clock::now() < until) {
         if (ctx_.claim.token.cancelled()) co_return *ctx_.claim.token.cancelled();
         co_await ctx_.claim.token.wait(until);
@@ -163,8 +167,7 @@ awaitable<Status> ProgramRun::wait(double seconds) {
 // Readings as a sort takes them (the arm still, noisy ones retried), until one is on the asked
 // side of the distance.
 awaitable<Status> ProgramRun::wait_ir(const WaitIr& w) {
-    const auto until = std::chrono::steady_clock::now() +
-                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(w.timeout_s));
+    const auto until = seconds_from_now(w.timeout_s);
     double last_m = 0;
     while (std::chrono::steady_clock::now() < until) {
         auto reading = co_await sorting::take_reading(ctx_.device, ctx_.claim.token, ctx_.sensor,

@@ -27,6 +27,13 @@ Error refused(const StepFailure& failure) {
     return e;
 }
 
+// A stored version as the program it holds.
+Result<Program> parsed(const store::ProgramVersion& saved) {
+    const nlohmann::json document = {{"description", saved.description},
+                                     {"steps", nlohmann::json::parse(saved.steps_json)}};
+    return parse_program(document, saved.name);
+}
+
 }  // namespace
 
 ProgramService::ProgramService(boost::asio::any_io_executor executor, sorting::SortingService& sorting)
@@ -43,14 +50,6 @@ Result<store::ProgramVersion> ProgramService::save(std::string_view name, const 
                                store::timestamp_now());
 }
 
-Result<Program> ProgramService::load(std::string_view name, std::optional<std::int64_t> version) {
-    auto saved = store::get_program(store().database(), name, version);
-    if (!saved) return saved.error();
-    const nlohmann::json document = {{"description", saved->description},
-                                     {"steps", nlohmann::json::parse(saved->steps_json)}};
-    return parse_program(document, name);
-}
-
 ProgramCheck ProgramService::check(const Program& program) const {
     const auto& start = sorting_.config().poses.start;
     auto& motion = sorting_.motion();
@@ -62,7 +61,7 @@ ProgramCheck ProgramService::check(const Program& program) const {
 Result<RunSnapshot> ProgramService::start(std::string_view name, std::optional<std::int64_t> version, bool step_mode) {
     auto saved = store::get_program(store().database(), name, version);
     if (!saved) return saved.error();
-    auto program = load(name, saved->version);
+    auto program = parsed(*saved);
     if (!program) return program.error();
     if (run_) return make_error("job_running", "program run " + std::to_string(run_->snapshot().id) + " is running");
     if (const auto checked = check(*program); checked.failure) return refused(*checked.failure);

@@ -28,8 +28,6 @@ public:
 
     // A new version from the document (parse_program's errors; the store's).
     Result<store::ProgramVersion> save(std::string_view name, const nlohmann::json& document);
-    // Error "unknown_program".
-    Result<Program> load(std::string_view name, std::optional<std::int64_t> version = {});
     store::Store& store() { return sorting_.store(); }
 
     // From where the arm is now (a limp servo's joint from the start pose).
