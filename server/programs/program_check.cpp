@@ -127,6 +127,8 @@ private:
     }
 
     Status run_plan(motion::MotionPlan plan, CheckedStep& out) {
+        // A limp servo's first move goes at once from where nobody knows: no time can be planned.
+        if (std::find(pulses_.begin(), pulses_.end(), 0) != pulses_.end()) out.exact = false;
         auto safe = motion::guard_plan(model_.arm, config_.keep_out, pulses_, std::move(plan));
         if (!safe) return safe.error();
         out.duration_s = safe->duration_s();

@@ -29,7 +29,7 @@ struct CheckedStep {
     std::string label;
     double start_s = 0.0;
     double duration_s = 0.0;
-    bool exact = true;       // false: a wait on the sensor (at most its timeout), a sort cycle (its move to the measure pose)
+    bool exact = true;       // false: a wait on the sensor (at most its timeout), a sort cycle (its move to the measure pose), a first move of limp servos
     int peak_ma = 0;
     // The most any servo holds along the step, unloaded, as a share of its rating (the paper's
     // torque table along the path), and which joint that is.

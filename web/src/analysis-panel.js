@@ -80,6 +80,10 @@ function showNextMove(next) {
     line.textContent = `the typed pose cannot be moved to: ${check.failure.message} (${check.failure.code})`;
     return;
   }
+  if (!check.steps[0]?.exact) {
+    line.textContent = 'the typed pose: reachable, but the servos are limp, so its first move goes at once, unplanned';
+    return;
+  }
   line.textContent = `the typed pose: a ${fmt(check.duration_s, 2, 's')} move planned to peak at ${fmt(check.peak_ma, 0, 'mA')} (${fmt(check.peak_ma / check.budget_ma * 100, 0)} % of the budget)`;
 }
 
