@@ -1,5 +1,5 @@
 // JSON request bodies of the domain routes (server/routes: jog, move, gripper, jobs, poses,
-// calibration, connection, estop, statics), through handle_request into the real handlers, on a
+// calibration, connection, estop, programs, statics), through handle_request into the real handlers, on a
 // Domain wired as app/appliance.cpp wires it. The device is never started: the link stays down,
 // so a motion request is parsed and validated, then refused (link_down, position_unknown)
 // without waiting on a board. A body must never make a handler throw (a 500) or hang, and every
@@ -43,6 +43,7 @@
 #include "device/board_settings.hpp"
 #include "flash/firmware_service.hpp"
 #include "motion/motion_model.hpp"
+#include "programs/program_service.hpp"
 #include "routes/routes.hpp"
 #include "sensor/sensor_config.hpp"
 #include "sorting/sorting_config.hpp"
@@ -129,9 +130,10 @@ struct Appliance {
           calibrator(device, c.file, c.arm, c.servos, [](const arm::ArmConfig&) -> Status { return Ok{}; }),
           sensor_calibrator(io.get_executor(), sorting, c.file, c.sensor, c.swept,
                             [](const sensor::SensorModel&) -> Status { return Ok{}; }),
+          programs(io.get_executor(), sorting),
           domain{.executor = io.get_executor(), .arm = c.arm, .motion = c.motion, .sensor = c.sensor,
                  .store = &store, .history = c.history.get(), .device = &device, .sorting = &sorting,
-                 .motion_exec = &sorting.motion(), .firmware = &firmware, .calibrator = &calibrator,
+                 .motion_exec = &sorting.motion(), .programs = &programs, .firmware = &firmware, .calibrator = &calibrator,
                  .sensor_calibrator = &sensor_calibrator,
                  // The real connect opens whatever port, pty or host the body names.
                  .connect = [](std::string) -> net::awaitable<Status> {
@@ -169,6 +171,7 @@ struct Appliance {
     flash::FirmwareService firmware;
     calibration::ServoCalibrator calibrator;
     calibration::SensorCalibrator sensor_calibrator;
+    programs::ProgramService programs;
     routes::Domain domain;
     api::Server server;
     std::shared_ptr<api::ServerState> state;

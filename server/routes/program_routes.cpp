@@ -171,9 +171,11 @@ void add_program_runs(api::Server& server, Domain& d) {
     const std::pair<const char*, Control> controls[] = {{"pause", &programs::ProgramService::pause},
                                                         {"resume", &programs::ProgramService::resume},
                                                         {"stop", &programs::ProgramService::stop}};
-    for (const auto& [name, action] : controls) {
-        r.add("POST", std::string("/api/program-runs/current/") + name,
-              {.summary = std::string(name) + " the running program", .access = api::Access::control,
+    // A plain loop variable: clang 14 (the fuzz build) cannot capture a structured binding.
+    for (const auto& entry : controls) {
+        const Control action = entry.second;
+        r.add("POST", std::string("/api/program-runs/current/") + entry.first,
+              {.summary = std::string(entry.first) + " the running program", .access = api::Access::control,
                .response_schema = ref("ProgramRun"), .errors = control_errors},
               api::SyncHandler([&d, action](api::RequestContext&) { return control(d, action); }));
     }
