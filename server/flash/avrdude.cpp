@@ -11,14 +11,12 @@
 #include <fcntl.h>
 #include <memory>
 #include <optional>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
 #include "common/log.hpp"
-
-extern char** environ;
 
 namespace armd::flash {
 namespace {
@@ -90,26 +88,47 @@ struct Child {
     int output = -1;  // read end of the pipe for its stdout and stderr
 };
 
+// fork and exec rather than posix_spawn, for the one thing posix_spawn cannot ask: that avrdude
+// die with armd (PR_SET_PDEATHSIG). armd's watch below stops it when the port goes; an armd
+// killed mid-flash takes its watch with it, and an orphaned avrdude would spin on the dead port
+// for ever. Between fork and exec the child makes only async-signal-safe calls (armd has threads).
 Result<Child> spawn(const AvrdudeRequest& request) {
     int pipe_fds[2];
     if (::pipe2(pipe_fds, O_CLOEXEC) != 0) return make_error("flash_failed", "cannot make a pipe for avrdude");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDERR_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    int exec_error[2];  // the child's errno if exec fails; closed unwritten by a successful exec
+    if (::pipe2(exec_error, O_CLOEXEC) != 0) {
+        ::close(pipe_fds[0]);
+        ::close(pipe_fds[1]);
+        return make_error("flash_failed", "cannot make a pipe for avrdude");
+    }
     const auto args = arguments(request);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    pid_t pid = -1;
-    const int spawned = ::posix_spawnp(&pid, "avrdude", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);  // armd died before the line above took effect
+        const int null = ::open("/dev/null", O_RDONLY);
+        ::dup2(null, STDIN_FILENO);
+        ::dup2(pipe_fds[1], STDOUT_FILENO);
+        ::dup2(pipe_fds[1], STDERR_FILENO);
+        ::execvp("avrdude", argv.data());
+        const int error = errno;
+        (void)!::write(exec_error[1], &error, sizeof error);
+        ::_exit(127);
+    }
     ::close(pipe_fds[1]);
-    if (spawned != 0) {
+    ::close(exec_error[1]);
+    int error = pid < 0 ? errno : 0;
+    if (pid > 0 && ::read(exec_error[0], &error, sizeof error) != static_cast<ssize_t>(sizeof error)) error = 0;
+    ::close(exec_error[0]);
+    if (error != 0) {
         ::close(pipe_fds[0]);
-        if (spawned == ENOENT) return make_error("avrdude_missing", "avrdude is not installed: apt-get install avrdude");
-        return make_error("flash_failed", std::string("cannot start avrdude: ") + std::strerror(spawned));
+        if (pid > 0) ::waitpid(pid, nullptr, 0);
+        if (error == ENOENT) return make_error("avrdude_missing", "avrdude is not installed: apt-get install avrdude");
+        return make_error("flash_failed", std::string("cannot start avrdude: ") + std::strerror(error));
     }
     return Child{pid, pipe_fds[0]};
 }
