@@ -13,6 +13,7 @@ option(ARMD_FIRMWARE "Build the AVR firmware (needs gcc-avr)" ON)
 option(ARMD_BENCH "Build the benchmark programs" ON)
 
 include(cmake/Warnings.cmake)
+include(cmake/Version.cmake)
 include(CTest)
 
 find_package(Threads REQUIRED)
@@ -39,6 +40,8 @@ set(ARMD_COMPONENTS
     server/calibration
     server/programs
     server/routes
+    server/mqtt
+    server/fleet
     server/api
     server/app
     sim

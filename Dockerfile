@@ -8,7 +8,10 @@ WORKDIR /src
 # Only what scripts/deps reads, so that this slow layer is rebuilt when the package list changes,
 # not on every edit of the source.
 COPY scripts/deps scripts/packages.txt scripts/
-RUN scripts/deps && rm -rf /var/lib/apt/lists/*
+# No service starts inside an image build (mosquitto's and prometheus's packages would try):
+# the tests start their own broker.
+RUN printf '#!/bin/sh\nexit 101\n' >/usr/sbin/policy-rc.d && chmod 755 /usr/sbin/policy-rc.d \
+    && scripts/deps && rm -rf /var/lib/apt/lists/*
 
 FROM deps AS build
 # Where the npm registry sits behind a TLS-inspecting proxy, its CA must be trusted:

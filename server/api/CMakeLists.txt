@@ -21,6 +21,7 @@ add_library(armd_api STATIC
     host_policy.cpp
     origin_policy.cpp
     path_resolver.cpp
+    process_metrics.cpp
     request_context.cpp
     request_pipeline.cpp
     response.cpp
@@ -34,5 +35,8 @@ add_library(armd_api STATIC
 target_link_libraries(armd_api
     PUBLIC armd_common armd_log Boost::headers nlohmann_json::nlohmann_json
     PRIVATE OpenSSL::SSL Threads::Threads)
+# On the one file that reads them, so a new version rebuilds only it.
+set_source_files_properties(process_metrics.cpp PROPERTIES COMPILE_DEFINITIONS
+    "ARMD_VERSION=\"${ARMD_VERSION}\";ARMD_COMPILER=\"${ARMD_COMPILER}\"")
 # Boost and json headers come in as SYSTEM (imported targets), so their warnings are not ours.
 armd_warnings(armd_api)

@@ -11,7 +11,10 @@
 #include <boost/beast/websocket/rfc6455.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <chrono>
+#include <vector>
 
 #include "api/host_policy.hpp"
 #include "api/origin_policy.hpp"
@@ -38,6 +41,16 @@ constexpr std::size_t kReadChunk = 4096;
 // before the client has read our answer.
 constexpr std::size_t kDrainLimit = 1024 * 1024;
 constexpr std::chrono::seconds kDrainTimeout{1};
+
+// Upper bounds in seconds: most answers take well under a millisecond, a history page a second.
+const std::vector<double> kRequestSeconds{0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05,
+                                          0.1,    0.25,  0.5,    1,     2.5,  5,     10};
+
+// A client may send any token as its method; as a label that would let it add series at will.
+std::string method_label(const std::string& method) {
+    constexpr std::array kKnown{"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"};
+    return std::ranges::find(kKnown, method) == kKnown.end() ? "other" : method;
+}
 
 bool is_http_parse_error(const boost::system::error_code& ec) {
     return ec.category() == http::make_error_code(http::error::bad_method).category() &&
@@ -230,10 +243,12 @@ private:
         RequestContext ctx(to_request(std::move(req), client_address_, kSecure));
         // GCC 12 mis-destroys temporaries in full-expressions containing co_await, so every
         // co_await here stands alone in a declaration.
+        const auto started = std::chrono::steady_clock::now();
         Handled handled = co_await handle_request(*state_, ctx);
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
         authenticated_ = authenticated_ || ctx.authenticated();
         if (ctx.lease_id()) lease_id_ = *ctx.lease_id();
-        count(ctx.method(), handled);
+        count(ctx.method(), handled, took.count());
         const bool keep_alive = client_keep_alive && !stop_requested_ && !state_->stopping;
         if (handled.response.chunks) {
             const bool streamed = co_await write_chunked(handled.response, version, keep_alive, head);
@@ -244,13 +259,19 @@ private:
         co_return written && keep_alive;
     }
 
-    void count(const std::string& method, const Handled& handled) {
+    // A streamed body's time is its head's: the chunks are written after, at the client's pace.
+    void count(const std::string& method, const Handled& handled, double seconds) {
+        const std::string verb = method_label(method);
         state_->metrics
             .counter("armd_http_requests_total", "HTTP requests by route and status",
-                     {{"method", method},
+                     {{"method", verb},
                       {"route", handled.route},
                       {"status", std::to_string(handled.response.status)}})
             .inc();
+        state_->metrics
+            .histogram("armd_http_request_duration_seconds", "Time from a request read to its answer ready, by route",
+                       kRequestSeconds, {{"method", verb}, {"route", handled.route}})
+            .observe(seconds);
         log::debug("http.request", {{"client", client_address_}, {"method", method},
                                     {"route", handled.route},
                                     {"status", handled.response.status}});

@@ -7,6 +7,8 @@
 
 #include "api/builtin_routes.hpp"
 #include "api/listener.hpp"
+#include "api/process_metrics.hpp"
+#include "api/request_pipeline.hpp"
 #include "api/server_state.hpp"
 #include "api/tls_context.hpp"
 
@@ -46,6 +48,8 @@ ServerState::ServerState(boost::asio::io_context& io_context, ServerConfig serve
                                            "Connections the server ended early, by reason",
                                            {{"reason", name}}));
     }
+    add_process_metrics(metrics);
+    add_build_info(metrics);
     hub.add_topic("lease", TopicKind::event);
     lease.on_change([this](const std::optional<ControlLease::Holder>&) {
         (void)hub.publish("lease", lease_json());
@@ -153,6 +157,11 @@ void Server::stop() {
     state_->lease_timer.cancel();
     // Copied: a session may remove itself while being shut down.
     for (const auto& session : state_->admission_.sessions()) session->shutdown();
+}
+
+boost::asio::awaitable<Response> Server::handle(RequestContext& ctx) {
+    Handled handled = co_await handle_request(*state_, ctx);
+    co_return std::move(handled.response);
 }
 
 nlohmann::json Server::lease_state() const { return state_->lease_json(); }

@@ -9,6 +9,7 @@
 //   server.on_ws_message("jog_keepalive", [&](armd::api::WsContext& ws, const json& msg) { ... });
 //   if (auto started = server.start(); !started) { ... }   // binds, listens
 //   io.run();   // server.stop() from a signal handler lets in-flight responses finish
+#include <boost/asio/awaitable.hpp>
 #include <boost/asio/io_context.hpp>
 #include <nlohmann/json_fwd.hpp>
 
@@ -20,6 +21,8 @@
 #include "api/config.hpp"
 #include "api/control_lease.hpp"
 #include "api/metrics.hpp"
+#include "api/request_context.hpp"
+#include "api/response.hpp"
 #include "api/router.hpp"
 #include "api/ws_hub.hpp"
 #include "common/result.hpp"
@@ -58,6 +61,10 @@ public:
     // Stops accepting, closes idle connections and WebSockets (going away), lets requests in
     // flight finish. io_context::run() returns once they have, if the app has no other work.
     void stop();
+
+    // A request that arrived another way than HTTP (over MQTT): the same pipeline an HTTP
+    // request goes through (Host, token, lease, body, route), so its rules cannot differ.
+    boost::asio::awaitable<Response> handle(RequestContext& ctx);
 
     // `{"held", "holder", "expires_in_ms", "timeout_ms"}` for status routes; never the lease id.
     nlohmann::json lease_state() const;

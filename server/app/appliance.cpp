@@ -7,6 +7,7 @@
 
 #include "api/api_token.hpp"
 #include "app/page_address.hpp"
+#include "common/config_file.hpp"
 #include "common/log.hpp"
 #include "routes/routes.hpp"
 
@@ -75,6 +76,29 @@ Result<store::Store> open_store(const std::filesystem::path& db) {
     return store;
 }
 
+std::string host_name() {
+    const auto names = machine_names();  // the host name first
+    return names.empty() ? "localhost" : names.front().substr(0, names.front().find('.'));
+}
+
+// Where a plant's view links to this cell: the address it listens on, or the machine's name when
+// it listens on every address.
+std::string default_page_url(const ServeOptions& o, std::uint16_t port) {
+    const bool everywhere = o.address == "0.0.0.0" || o.address == "::" || o.address.empty();
+    const std::string host = everywhere ? host_name() : o.address.find(':') != std::string::npos ? "[" + o.address + "]" : o.address;
+    return std::string(o.tls_cert.empty() ? "http://" : "https://") + host + ":" + std::to_string(port) + "/";
+}
+
+// The config file's `mqtt` section under the --mqtt flags; nullopt when neither names a broker.
+Result<std::optional<mqtt::MqttConfig>> mqtt_config(const ServeOptions& o) {
+    auto text = read_text(o.config);
+    if (!text) return text.error();
+    const auto document = nlohmann::json::parse(*text, nullptr, false);
+    auto config = mqtt::resolve_mqtt_config(document, o.mqtt, host_name());
+    if (!config) return make_error(config.error().code, o.config.string() + ": " + config.error().message);
+    return config;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io, const ServeOptions& options) {
@@ -90,6 +114,13 @@ Result<std::unique_ptr<Appliance>> Appliance::create(boost::asio::io_context& io
     auto app = std::unique_ptr<Appliance>(new Appliance(io, options, std::move(*config), std::move(*store),
                                                          std::move(history).value(), *api_token));
     app->created_token_ = std::move(created);
+    auto mqtt = mqtt_config(options);
+    if (!mqtt) return mqtt.error();
+    app->mqtt_config_ = std::move(mqtt).value();
+    // Without a broker no entries are written, so an outbox left by an earlier configuration stops growing.
+    if (!app->mqtt_config_) {
+        if (auto off = store::set_outbox_enabled(app->store_.database(), false); !off) return off.error();
+    }
     if (options.sim) {
         auto scenario = sim::load_scenario(options.scenario);
         if (!scenario) return scenario.error();
@@ -163,6 +194,13 @@ Status Appliance::start() {
         device_->connect(domain_.device_url);
     }
     if (auto started = server_->start(); !started) return started;
+    if (mqtt_config_) {
+        if (mqtt_config_->page_url.empty()) mqtt_config_->page_url = default_page_url(options_, server_->port());
+        auto publisher = mqtt::CellPublisher::start(io_.get_executor(), *mqtt_config_, domain_, *server_);
+        if (!publisher) return publisher.error();
+        mqtt_ = std::move(publisher).value();
+        domain_.mqtt_state = [this] { return mqtt_ ? mqtt_->state_json() : nlohmann::json(nullptr); };
+    }
     log::info("serve.listening", {{"address", options_.address}, {"port", static_cast<int>(server_->port())}});
     std::cout << "page: " << page_address(options_.address, server_->port(), !options_.tls_cert.empty(), created_token_) << std::endl;
     created_token_.clear();

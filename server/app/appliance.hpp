@@ -10,6 +10,7 @@
 #include "app/serve_options.hpp"
 #include "calibration/servo_calibrator.hpp"
 #include "flash/firmware_service.hpp"
+#include "mqtt/cell_publisher.hpp"
 #include "routes/domain.hpp"
 #include "routes/metrics_feed.hpp"
 #include "routes/topics.hpp"
@@ -66,6 +67,10 @@ private:
     std::unique_ptr<api::Server> server_;
     std::unique_ptr<routes::Topics> topics_;
     std::unique_ptr<routes::MetricsFeed> metrics_;
+    std::optional<mqtt::MqttConfig> mqtt_config_;
+    // This cell on the broker, when configured; last, so it goes first and says goodbye while
+    // everything it reads is still there.
+    std::unique_ptr<mqtt::CellPublisher> mqtt_;
     // The token this start created: printed once, in the page's address, when the server listens.
     std::string created_token_;
 };

@@ -41,6 +41,9 @@ awaitable<void> Appliance::shutdown() {
     if (domain_.device->state().link == device::LinkState::ready) {
         if (auto held = co_await sorting_->motion().stop(); !held) log::warn("shutdown.hold_failed", {{"code", held.error().code}});
     }
+    // After the job's last transition has gone out: `online` is set offline as armd leaves.
+    domain_.mqtt_state = nullptr;
+    mqtt_.reset();
     server_->stop();
     domain_.device->stop();
     log::info("shutdown.done");

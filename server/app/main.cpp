@@ -25,6 +25,8 @@ constexpr std::array kSubcommands = {
                armd::app::run_doctor},
     Subcommand{"program", "programs in files: import, export, check and run them on a running armd",
                armd::app::run_program},
+    Subcommand{"fleet", "every cell on an MQTT broker: a live table, JSON lines, or a page (fleet serve)",
+               armd::app::run_fleet},
     Subcommand{"fk", "forward kinematics: link frames and grip pose for 5 joint angles (deg)",
                armd::app::run_fk},
     Subcommand{"ik", "inverse kinematics: every solution for a grip point (mm) and pitch (deg)",

@@ -31,7 +31,15 @@ const char* const kServeUsage =
     "  --tls-cert FILE        serve HTTPS and wss: with this certificate chain (PEM); plain\n"
     "                         HTTP is then redirected (GET, HEAD) or refused. Needs --tls-key\n"
     "  --tls-key FILE         the certificate's private key (PEM, unencrypted; keep it 0600)\n"
-    "  --log-level LEVEL      debug, info, warn or error (default info)\n";
+    "  --log-level LEVEL      debug, info, warn or error (default info)\n"
+    "  --mqtt URL             publish this cell to a broker: mqtt://host[:port] or mqtts://...\n"
+    "                         (docs/fleet.md; also the config file's \"mqtt\" section)\n"
+    "  --mqtt-ca FILE         mqtts: the broker's CA certificate (default the system's CAs)\n"
+    "  --mqtt-user NAME       the broker's username\n"
+    "  --mqtt-password-file F the broker's password, read from a file (never on the command line)\n"
+    "  --mqtt-client-id ID    the MQTT client id (default armd-<cell>)\n"
+    "  --cell NAME            this cell's name in the topics (default the host name)\n"
+    "  --mqtt-prefix PREFIX   the topics' prefix (default armd)\n";
 
 namespace {
 
@@ -100,6 +108,13 @@ const std::map<std::string_view, Setter>& valued() {
         {"--tls-cert", path(&ServeOptions::tls_cert)},
         {"--tls-key", path(&ServeOptions::tls_key)},
         {"--log-level", log_level},
+        {"--mqtt", [](ServeOptions& o, std::string_view v) { o.mqtt.url = std::string(v); return Status(Ok{}); }},
+        {"--mqtt-ca", [](ServeOptions& o, std::string_view v) { o.mqtt.ca_file = std::filesystem::path(v); return Status(Ok{}); }},
+        {"--mqtt-user", [](ServeOptions& o, std::string_view v) { o.mqtt.username = std::string(v); return Status(Ok{}); }},
+        {"--mqtt-password-file", [](ServeOptions& o, std::string_view v) { o.mqtt.password_file = std::filesystem::path(v); return Status(Ok{}); }},
+        {"--mqtt-client-id", [](ServeOptions& o, std::string_view v) { o.mqtt.client_id = std::string(v); return Status(Ok{}); }},
+        {"--cell", [](ServeOptions& o, std::string_view v) { o.mqtt.cell = std::string(v); return Status(Ok{}); }},
+        {"--mqtt-prefix", [](ServeOptions& o, std::string_view v) { o.mqtt.topic_prefix = std::string(v); return Status(Ok{}); }},
     };
     return kValued;
 }

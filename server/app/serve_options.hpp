@@ -8,6 +8,7 @@
 #include "app/subcommands.hpp"
 #include "common/log.hpp"
 #include "common/result.hpp"
+#include "mqtt/mqtt_config.hpp"
 
 namespace armd::app {
 
@@ -33,6 +34,8 @@ struct ServeOptions {
     // The firmware image the page and the API flash; empty when this build ships none.
     std::filesystem::path firmware_hex;
     log::Level log_level = log::Level::info;
+    // Over the config file's `mqtt` section; a broker from either turns publishing on.
+    mqtt::MqttFlags mqtt;
     bool help = false;
 };
 

@@ -18,5 +18,6 @@ int run_token(Args args);
 int run_firmware(Args args);
 int run_doctor(Args args);
 int run_program(Args args);
+int run_fleet(Args args);
 
 }  // namespace armd::app

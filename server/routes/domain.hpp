@@ -46,6 +46,8 @@ struct Domain {
     // unless the app runs the simulator.
     std::function<nlohmann::json()> sim_truth;
     std::function<double()> sim_current_ma;
+    // The broker link's state (MqttState) for the status; empty unless armd publishes to MQTT.
+    std::function<nlohmann::json()> mqtt_state;
 
     // The supply's figures now, for the status and the `supply` topic (supply_json).
     nlohmann::json supply() const;

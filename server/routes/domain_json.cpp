@@ -214,6 +214,21 @@ json flash_json(const flash::FlashStatus& f) {
             {"error", error_or_null(f.error)}};
 }
 
+json status_json(const Domain& d, const json& lease) {
+    const auto& s = d.device->state();
+    const auto job = d.sorting->current_job();
+    return {{"link", link_json(s, d.device_url)},
+            {"device", device_json(s)},
+            {"joints", joints_json(d.arm, s)},
+            {"gripper", gripper_json(d.arm, s)},
+            {"pose", pose_json(d.arm, s)},
+            {"ir", latest_ir_json(s)},
+            {"job", job ? job_json(*job) : json(nullptr)},
+            {"supply", d.supply()},
+            {"lease", lease},
+            {"mqtt", d.mqtt_state ? d.mqtt_state() : json(nullptr)}};
+}
+
 json Domain::supply() const {
     return supply_json(motion, device->state(), motion_exec->planned_peak_ma(),
                        sim_current_ma ? std::optional<double>(sim_current_ma()) : std::nullopt);

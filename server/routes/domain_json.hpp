@@ -9,6 +9,7 @@
 #include "device/device_state.hpp"
 #include "flash/firmware_service.hpp"
 #include "motion/motion_model.hpp"
+#include "routes/domain.hpp"
 #include "sorting/job.hpp"
 #include "store/records.hpp"
 
@@ -38,5 +39,7 @@ nlohmann::json object_json(const store::SortedObject& object);
 nlohmann::json flash_json(const flash::FlashStatus& flash);
 // The `sensor_sweep` topic and the sweep in GET /api/calibration/sensor.
 nlohmann::json sweep_json(const calibration::SweepStatus& sweep);
+// GET /api/status and the MQTT `status` topic: the arm, the job, the supply, the lease, the MQTT link.
+nlohmann::json status_json(const Domain& d, const nlohmann::json& lease);
 
 }  // namespace armd::routes

@@ -383,6 +383,44 @@ void add_programs(api::Router& r) {
                          optional("outcome", text({"done", "failed", "cancelled"})), optional("message", string())}));
 }
 
+// What armd publishes to and takes from a broker (docs/fleet.md): the topics carry the API's own
+// shapes (Status, Job, IrSample); these are the ones MQTT adds.
+void add_mqtt(api::Router& r) {
+    r.add_schema("MqttOutbox",
+                 object({{"depth", with_description(integer(), "sorted objects not yet acknowledged by the broker")},
+                         {"in_flight", with_description(integer(), "sent, waiting for the broker's PUBACK")},
+                         {"delivered_total", with_description(integer(), "acknowledged since armd started")},
+                         {"dropped_total", with_description(integer(), "dropped since armd started: past the outbox's bounds")},
+                         {"oldest_age_s", with_description(number("s"), "the oldest undelivered object's age; 0 when none")},
+                         {"last_delivery_lag_s", with_description(number("s"), "commit to PUBACK of the last delivered object")}}));
+    r.add_schema("MqttState",
+                 object({{"broker", with_description(string(), "the broker's URL, mqtt:// or mqtts://")},
+                         {"cell", string()},
+                         {"topic_prefix", string()},
+                         {"page_url", with_description(nullable(string()), "where a plant's view links to this cell's page")},
+                         {"connected", boolean()},
+                         {"last_error", with_description(nullable(string()), "why the last connection failed or ended")},
+                         {"outbox", ref("MqttOutbox")}}));
+    r.add_schema("MqttObjectMessage",
+                 with_description(object({{"cell", string()}, {"object", ref("SortedObject")}}),
+                                  "<prefix>/<cell>/objects, QoS 1: consumers drop repeats by (cell, object.id)"));
+    r.add_schema("MqttRequest",
+                 with_description(object({{"id", with_description(json{{"type", json::array({"string", "integer"})}}, "echoed in the response")},
+                                          {"client", with_description(string(), "the response topic's last level")},
+                                          {"method", text({"GET", "POST", "PUT", "DELETE"})},
+                                          {"path", with_description(string(), "a REST route, with its query")},
+                                          optional("body", json::object()),
+                                          optional("token", with_description(string(), "the API token, as X-Api-Key")),
+                                          optional("lease_id", with_description(string(), "the control lease, as X-Lease-Id"))}),
+                                  "<prefix>/<cell>/api/request"));
+    r.add_schema("MqttResponse",
+                 with_description(object({{"id", json{{"type", json::array({"string", "integer", "null"})}}},
+                                          {"status", with_description(integer(), "the HTTP status the route answered")},
+                                          optional("result", with_description(json::object(), "the route's answer body")),
+                                          optional("error", json{{"$ref", "#/components/schemas/Error/properties/error"}})}),
+                                  "<prefix>/<cell>/api/response/<client>"));
+}
+
 }  // namespace
 
 void add_domain_schemas(api::Router& router) {
@@ -396,6 +434,7 @@ void add_domain_schemas(api::Router& router) {
     add_programs(router);
     add_supply(router);
     add_sim(router);
+    add_mqtt(router);
     router.add_schema("Status", object({{"link", ref("Link")},
                                         {"device", ref("Device")},
                                         {"joints", array(ref("Joint"), 5)},
@@ -404,7 +443,8 @@ void add_domain_schemas(api::Router& router) {
                                         {"ir", with_description(nullable(ref("IrSample")), "the latest sample")},
                                         {"job", with_description(nullable(ref("Job")), "the current or last job")},
                                         {"supply", ref("Supply")},
-                                        {"lease", ref("LeaseState")}}));
+                                        {"lease", ref("LeaseState")},
+                                        {"mqtt", with_description(nullable(ref("MqttState")), "null unless armd publishes to a broker")}}));
 }
 
 }  // namespace armd::routes

@@ -10,20 +10,6 @@ using nlohmann::json;
 
 namespace {
 
-json status_json(api::Server& server, const Domain& d) {
-    const auto& s = d.device->state();
-    const auto job = d.sorting->current_job();
-    return {{"link", link_json(s, d.device_url)},
-            {"device", device_json(s)},
-            {"joints", joints_json(d.arm, s)},
-            {"gripper", gripper_json(d.arm, s)},
-            {"pose", pose_json(d.arm, s)},
-            {"ir", latest_ir_json(s)},
-            {"job", job ? job_json(*job) : json(nullptr)},
-            {"supply", d.supply()},
-            {"lease", server.lease_state()}};
-}
-
 json ports_json() {
     json ports = json::array();
     for (const auto& port : device::list_ports()) {
@@ -53,10 +39,10 @@ json ports_schema() {
 
 void add_status_routes(api::Server& server, Domain& d) {
     server.router().add("GET", "/api/status",
-                        {.summary = "Link, device, joints, gripper, grip pose, latest IR reading, job, lease",
+                        {.summary = "Link, device, joints, gripper, grip pose, latest IR reading, job, supply, lease, MQTT link",
                          .access = api::Access::public_read, .response_schema = api::schema::ref("Status")},
                         api::SyncHandler([&server, &d](api::RequestContext&) {
-                            return api::json_response(status_json(server, d));
+                            return api::json_response(status_json(d, server.lease_state()));
                         }));
     server.router().add("GET", "/api/ports",
                         {.summary = "Serial ports the host sees", .access = api::Access::public_read,

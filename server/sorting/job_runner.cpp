@@ -159,7 +159,9 @@ awaitable<Result<bool>> JobRunner::sort_one(const ObjectReading& object, std::ui
     if (!id) co_return id.error();
     set_phase(JobPhase::returning);
     if (auto back = co_await cycle_.return_to_measure_pose(); !back) co_return back.error();
-    if (auto timed = store_.set_cycle_time(*id, seconds_since(started_ms)); !timed) co_return timed.error();
+    const double cycle_time_s = seconds_since(started_ms);
+    if (auto timed = store_.set_cycle_time(*id, cycle_time_s); !timed) co_return timed.error();
+    events_.cycle({.job_id = snapshot_.id, .object_id = *id, .cycle_time_s = cycle_time_s});
     co_return true;
 }
 

@@ -28,10 +28,19 @@ struct CarriedObjectEvent {
     double height_m = 0.0;                  // as measured before the pick
 };
 
+// A placed object's whole cycle, from its first reading to the arm back at the measure pose, by
+// the board's clock: the cycle_time_s its row ends with. Its placed row was published before.
+struct CycleTimeEvent {
+    std::int64_t job_id = 0;
+    std::int64_t object_id = 0;
+    double cycle_time_s = 0;
+};
+
 struct JobEvents {
     std::function<void(const JobSnapshot&)> transition;
     std::function<void(const store::SortedObject&)> object;
     std::function<void(const CarriedObjectEvent&)> carried;
+    std::function<void(const CycleTimeEvent&)> cycle;
 };
 
 class JobRunner {

@@ -112,9 +112,8 @@ Result<JobSnapshot> SortingService::start_job(const JobParams& params) {
     snapshot.id = job->id;
     snapshot.params = params;
     snapshot.started_at = job->started_at;
-    JobEvents events{[this](const JobSnapshot& s) { on_transition(s); },
-                     [this](const store::SortedObject& o) { object_observers_.publish(o); },
-                     [this](const CarriedObjectEvent& c) { carried_observers_.publish(c); }};
+    JobEvents events = published_events();
+    events.transition = [this](const JobSnapshot& s) { on_transition(s); };
     job_ = std::make_shared<JobRunner>(SortContext{device_, motion_, **claim, model_, sensor_, config_}, store_,
                                        snapshot, std::move(events));
     log::info("sorting.job_start", {{"job", snapshot.id}, {"mode", to_int(params.mode)}});
@@ -195,7 +194,8 @@ awaitable<Result<std::optional<JobSnapshot>>> SortingService::emergency_stop() {
 JobEvents SortingService::published_events() {
     return {[this](const JobSnapshot& s) { job_observers_.publish(s); },
             [this](const store::SortedObject& o) { object_observers_.publish(o); },
-            [this](const CarriedObjectEvent& c) { carried_observers_.publish(c); }};
+            [this](const CarriedObjectEvent& c) { carried_observers_.publish(c); },
+            [this](const CycleTimeEvent& c) { cycle_observers_.publish(c); }};
 }
 
 Subscription SortingService::subscribe_jobs(std::function<void(const JobSnapshot&)> observer) {
@@ -208,6 +208,10 @@ Subscription SortingService::subscribe_objects(std::function<void(const store::S
 
 Subscription SortingService::subscribe_carried(std::function<void(const CarriedObjectEvent&)> observer) {
     return carried_observers_.subscribe(std::move(observer));
+}
+
+Subscription SortingService::subscribe_cycles(std::function<void(const CycleTimeEvent&)> observer) {
+    return cycle_observers_.subscribe(std::move(observer));
 }
 
 Result<TaughtPose> SortingService::teach_pose(std::string_view name) {

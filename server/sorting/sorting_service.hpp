@@ -67,6 +67,8 @@ public:
     Subscription subscribe_objects(std::function<void(const store::SortedObject&)> observer);
     // An object found in the jaws at a job's start, before the job deals with it.
     Subscription subscribe_carried(std::function<void(const CarriedObjectEvent&)> observer);
+    // Each placed object's cycle once the arm is back at the measure pose.
+    Subscription subscribe_cycles(std::function<void(const CycleTimeEvent&)> observer);
 
     // Sets the named pose (kPoseNames) from the arm's current joints and gripper, and saves the
     // config. Error codes: "unknown_pose" (404), "job_running", "position_unknown" (a limp or
@@ -128,6 +130,7 @@ private:
     device::Observers<JobSnapshot> job_observers_;
     device::Observers<store::SortedObject> object_observers_;
     device::Observers<CarriedObjectEvent> carried_observers_;
+    device::Observers<CycleTimeEvent> cycle_observers_;
     device::Observers<std::optional<JobSnapshot>> idle_observers_;
 };
 

@@ -36,6 +36,7 @@ add_library(armd_store
     migrations.cpp
     object_rows.cpp
     objects.cpp
+    outbox.cpp
     programs.cpp
     records.cpp
     sort_modes.cpp

@@ -133,4 +133,13 @@ Status count_object(Database& db, std::int64_t job_id, Outcome outcome, HeightCl
     return (*update)->run();
 }
 
+Result<JobCounts> history_counts(Database& db) {
+    auto query = db.cached("SELECT total(short_count), total(tall_count), total(flagged_count), total(dropped_count) FROM jobs");
+    if (!query) return query.error();
+    auto row = (*query)->step();
+    if (!row) return row.error();
+    const auto column = [&](int i) { return static_cast<std::int64_t>((*query)->column_double(i)); };
+    return JobCounts{column(0), column(1), column(2), column(3)};
+}
+
 }  // namespace armd::store

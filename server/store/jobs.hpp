@@ -27,6 +27,8 @@ Result<JobPage> list_jobs(Database& db, std::int64_t limit, std::int64_t offset)
 // Jobs left running by a previous process become interrupted, ended at their last object (the
 // last moment they are known to have been alive). Returns how many.
 Result<std::int64_t> mark_running_jobs_interrupted(Database& db);
+// Every job's counts added up: the whole history's objects per class and outcome.
+Result<JobCounts> history_counts(Database& db);
 // Adds one object to its job's counts; the caller's transaction also inserts the object row.
 Status count_object(Database& db, std::int64_t job_id, Outcome outcome, HeightClass height_class);
 

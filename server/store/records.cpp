@@ -65,4 +65,11 @@ std::optional<Outcome> parse_outcome(std::string_view text) {
     return value_of(outcome_names, text);
 }
 
+void JobCounts::add(Outcome outcome, HeightClass height_class) {
+    if (outcome == Outcome::dropped) ++dropped;
+    else if (outcome == Outcome::flagged || height_class == HeightClass::unknown) ++flagged;
+    else if (height_class == HeightClass::short_object) ++short_placed;
+    else ++tall_placed;
+}
+
 }  // namespace armd::store

@@ -38,6 +38,9 @@ struct JobCounts {
     std::int64_t dropped = 0;
 
     friend bool operator==(const JobCounts&, const JobCounts&) = default;
+
+    // One more object, under the rule above (the jobs table's count columns follow it too).
+    void add(Outcome outcome, HeightClass height_class);
 };
 
 struct Job {

@@ -15,6 +15,7 @@
 #include "store/filter.hpp"
 #include "store/jobs.hpp"
 #include "store/objects.hpp"
+#include "store/outbox.hpp"
 #include "store/programs.hpp"
 #include "store/records.hpp"
 #include "store/statistics.hpp"
@@ -54,7 +55,7 @@ public:
     // Read it with next() until it gives "" (store/csv_export.hpp); writes go on meanwhile.
     Result<CsvExport> csv_export(const ObjectFilter& filter, const Ordering& ordering);
 
-    // For the tables kept by their own module (programs.hpp), maintenance and checks
+    // For the tables kept by their own module (programs.hpp, outbox.hpp), maintenance and checks
     // (integrity_check, EXPLAIN QUERY PLAN).
     Database& database() { return db_; }
     // The background WAL checkpoints so far (none for an in-memory database, which has no WAL).

@@ -250,12 +250,33 @@ TEST(Metrics, TextExpositionCountsRequests) {
     EXPECT_NE(reply.body.find("route=\"unmatched\",status=\"404\"} 1\n"), std::string::npos);
     EXPECT_NE(reply.body.find("armd_link_up 1\n"), std::string::npos);
     EXPECT_NE(reply.body.find("# TYPE armd_ws_clients gauge\n"), std::string::npos);
+    EXPECT_NE(reply.body.find("armd_http_request_duration_seconds_bucket{method=\"GET\",route=\"/api/echo/{id}\","
+                              "le=\"+Inf\"} 1\n"),
+              std::string::npos);
+    EXPECT_NE(reply.body.find("armd_http_request_duration_seconds_count{method=\"GET\",route=\"/api/echo/{id}\"} 1\n"),
+              std::string::npos);
+    for (const char* figure : {"process_cpu_seconds_total ", "process_resident_memory_bytes ", "process_open_fds ",
+                               "process_virtual_memory_bytes ", "process_start_time_seconds ", "armd_build_info{"})
+        EXPECT_NE(reply.body.find(std::string("\n") + figure), std::string::npos) << figure;
     const std::regex sample(R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{[a-zA-Z_][a-zA-Z0-9_]*="([^"\\]|\\.)*"(,[a-zA-Z_][a-zA-Z0-9_]*="([^"\\]|\\.)*")*\})? \S+$)");
     std::istringstream lines(reply.body);
     for (std::string line; std::getline(lines, line);) {
         if (line.starts_with("# HELP ") || line.starts_with("# TYPE ")) continue;
         EXPECT_TRUE(std::regex_match(line, sample)) << line;
     }
+}
+
+// Any token is a method to the parser; the label must not let a client add series at will.
+TEST(Metrics, AnUnknownMethodIsCountedAsOther) {
+    TestServer ts;
+    RawConnection conn(ts.port());
+    conn.send("BREW /api/echo/1 HTTP/1.1\r\nHost: localhost\r\n\r\n");
+    ASSERT_EQ(conn.read_reply().status, 405);
+    const std::string text = ts.on_io([&] { return ts.server().metrics().exposition(); });
+    EXPECT_NE(text.find("armd_http_requests_total{method=\"other\",route=\"unmatched\",status=\"405\"} 1\n"),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("BREW"), std::string::npos);
 }
 
 }  // namespace

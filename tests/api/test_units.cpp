@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 
@@ -293,6 +294,62 @@ TEST(Metrics, PrometheusTextFormat) {
     EXPECT_NE(text.find("armd_odd{v=\"a\\\"b\\\\c\\nd\"} 0.5\n"), std::string::npos);
     EXPECT_THROW(metrics.gauge("armd_requests_total", "x"), std::invalid_argument);
     EXPECT_THROW(metrics.counter("2bad", "x"), std::invalid_argument);
+}
+
+TEST(Metrics, HistogramIsExposedCumulativeWithSumAndCount) {
+    Metrics metrics;
+    auto& h = metrics.histogram("armd_wait_seconds", "Waits", {0.1, 0.5, 2}, {{"route", "/a"}});
+    for (double seconds : {0.0625, 0.25, 0.375, 7.0}) h.observe(seconds);
+    metrics.histogram("armd_wait_seconds", "Waits", {0.1, 0.5, 2}, {{"route", "/b"}});
+    EXPECT_EQ(metrics.exposition(),
+              "# HELP armd_wait_seconds Waits\n"
+              "# TYPE armd_wait_seconds histogram\n"
+              "armd_wait_seconds_bucket{route=\"/a\",le=\"0.1\"} 1\n"
+              "armd_wait_seconds_bucket{route=\"/a\",le=\"0.5\"} 3\n"
+              "armd_wait_seconds_bucket{route=\"/a\",le=\"2\"} 3\n"
+              "armd_wait_seconds_bucket{route=\"/a\",le=\"+Inf\"} 4\n"
+              "armd_wait_seconds_sum{route=\"/a\"} 7.6875\n"
+              "armd_wait_seconds_count{route=\"/a\"} 4\n"
+              "armd_wait_seconds_bucket{route=\"/b\",le=\"0.1\"} 0\n"
+              "armd_wait_seconds_bucket{route=\"/b\",le=\"0.5\"} 0\n"
+              "armd_wait_seconds_bucket{route=\"/b\",le=\"2\"} 0\n"
+              "armd_wait_seconds_bucket{route=\"/b\",le=\"+Inf\"} 0\n"
+              "armd_wait_seconds_sum{route=\"/b\"} 0\n"
+              "armd_wait_seconds_count{route=\"/b\"} 0\n");
+}
+
+// As Prometheus's Go client writes them, so PromQL's le="0.0005" matches here as elsewhere.
+TEST(Metrics, UnlabelledHistogramGetsLeAloneInGoStyle) {
+    Metrics metrics;
+    metrics.histogram("armd_cycle_seconds", "Cycles", {0.0005, 1.5, 1e6}).observe(1.5);
+    const std::string text = metrics.exposition();
+    EXPECT_NE(text.find("armd_cycle_seconds_bucket{le=\"0.0005\"} 0\narmd_cycle_seconds_bucket{le=\"1.5\"} 1\n"
+                        "armd_cycle_seconds_bucket{le=\"1e+06\"} 1\narmd_cycle_seconds_bucket{le=\"+Inf\"} 1\n"
+                        "armd_cycle_seconds_sum 1.5\narmd_cycle_seconds_count 1\n"),
+              std::string::npos)
+        << text;
+}
+
+TEST(Metrics, HistogramBucketsAreFixedAtRegistration) {
+    Metrics metrics;
+    metrics.histogram("armd_h_seconds", "H", {1, 2});
+    EXPECT_THROW(metrics.histogram("armd_h_seconds", "H", {1, 3}, {{"route", "/a"}}), std::invalid_argument);
+    EXPECT_THROW(metrics.histogram("armd_g_seconds", "G", {2, 1}), std::invalid_argument);
+    EXPECT_THROW(metrics.histogram("armd_g_seconds", "G", {1, 1}), std::invalid_argument);
+    EXPECT_THROW(metrics.histogram("armd_g_seconds", "G", {1, INFINITY}), std::invalid_argument);
+    EXPECT_THROW(metrics.histogram("armd_g_seconds", "G", {1}, {{"le", "1"}}), std::invalid_argument);
+    EXPECT_THROW(metrics.counter("armd_h_seconds", "H"), std::invalid_argument);
+    EXPECT_THROW(metrics.histogram("armd_h_seconds ", "H", {1}), std::invalid_argument);
+}
+
+TEST(Metrics, CollectorsRefreshBeforeEachExposition) {
+    Metrics metrics;
+    auto& depth = metrics.gauge("armd_queue_depth", "Queued");
+    int queued = 3;
+    metrics.on_collect([&] { depth.set(queued); });
+    EXPECT_NE(metrics.exposition().find("armd_queue_depth 3\n"), std::string::npos);
+    queued = 5;
+    EXPECT_NE(metrics.exposition().find("armd_queue_depth 5\n"), std::string::npos);
 }
 
 TEST(StaticHelpers, MimeHashAndEtag) {

@@ -1,9 +1,11 @@
 // A short mode-2 job end to end: WS transitions and objects, its rows in the history with
-// stats and CSV, 409 while it runs; SIGTERM during a job exits 0 and records it stopped.
+// stats and CSV, its figures on /metrics, 409 while it runs; SIGTERM during a job exits 0 and
+// records it stopped.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
+#include "metrics_text.hpp"
 #include "serve_process.hpp"
 
 namespace armd::app::test {
@@ -51,6 +53,16 @@ TEST(Jobs, ShortModeTwoJobSortsAndIsLogged) {
     EXPECT_GE(jobs["total"].get<int>(), 1);
     EXPECT_EQ(jobs["rows"][0]["counts"]["sorted"], 3);
     EXPECT_EQ(server.post("/api/jobs/" + std::to_string(id) + "/pause", nullptr, lease).code(), "job_not_running");
+
+    const auto metrics = server.get("/metrics").body;
+    EXPECT_EQ(metric_sample(metrics, "armd_jobs_total{status=\"completed\"}"), 1.0) << metrics;
+    const auto placed = [&](const std::string& height_class) {
+        const auto series = "armd_objects_sorted_total{class=\"" + height_class + "\",outcome=\"placed\"}";
+        return metric_sample(metrics, series).value_or(-1);
+    };
+    EXPECT_EQ(placed("short") + placed("tall"), 3.0);
+    EXPECT_EQ(metric_sample(metrics, "armd_sort_cycle_seconds_count"), 3.0);
+    EXPECT_GT(metric_sample(metrics, "armd_sort_cycle_seconds_sum"), 0.0);
 }
 
 TEST(Jobs, PauseResumeAndAbortOverHttp) {

@@ -144,4 +144,11 @@ int ServeProcess::terminate() {
     return -1;
 }
 
+void ServeProcess::kill_hard() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+}
+
 }  // namespace armd::app::test

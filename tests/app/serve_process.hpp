@@ -36,6 +36,8 @@ public:
 
     // Sends SIGTERM and waits; the exit status, or -1 if it did not exit in time.
     int terminate();
+    // SIGKILL, no shutdown at all: what a crash or a pulled plug does.
+    void kill_hard();
     // Keeps the directory for a later process.
     void keep_dir() { keep_dir_ = true; }
 

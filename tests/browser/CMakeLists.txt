@@ -78,6 +78,18 @@ if(TARGET armd AND ARMD_BROWSER_TESTS)
         TIMEOUT 240
         ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS}")
 
+    # The plant view (`armd fleet serve`) of two cells publishing to a real mosquitto.
+    find_program(ARMD_MOSQUITTO mosquitto REQUIRED)
+    find_program(ARMD_MOSQUITTO_PASSWD mosquitto_passwd REQUIRED)
+    add_test(NAME browser.fleet
+             COMMAND ${ARMD_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/fleet.test.mjs)
+    set_tests_properties(browser.fleet PROPERTIES
+        LABELS browser
+        RUN_SERIAL TRUE
+        FIXTURES_REQUIRED armd_web
+        TIMEOUT 300
+        ENVIRONMENT "ARMD_BIN=$<TARGET_FILE:armd>;ARMD_WEB_ROOT=${ARMD_WEB_DIR}/dist;ARMD_ARTIFACTS=${ARMD_BROWSER_ARTIFACTS};ARMD_MOSQUITTO=${ARMD_MOSQUITTO};ARMD_MOSQUITTO_PASSWD=${ARMD_MOSQUITTO_PASSWD}")
+
     # Flashing from the page: armsim runs the Arduino bootloader in simavr beside `armd serve
     # --device`, which flashes the shipped image with avrdude (tests/flash's requirements).
     if(TARGET armsim AND DEFINED ARMFW_ELF)

@@ -129,6 +129,7 @@ test('the token in the address logs in, leaves the address bar, and a reload sta
   await page.reload();
   await until('the reloaded page to show the link up', async () => (await page.locator('#link-badge').getAttribute('data-tone')) === 'ok');
   assert.equal(await page.locator('#token-prompt').count(), 0);
+  assert.equal(await page.locator('#mqtt-state').textContent(), 'not configured', 'this armd publishes to no broker');
   assert.deepEqual(await notices(page), []);
   assert.deepEqual(visitor.problems, []);
   await visitor.context.close();

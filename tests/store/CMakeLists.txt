@@ -6,6 +6,7 @@ add_executable(armd_store_tests
     jobs_test.cpp
     migrations_test.cpp
     objects_test.cpp
+    outbox_test.cpp
     query_test.cpp
     statistics_test.cpp
     store_fixture.cpp

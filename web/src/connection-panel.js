@@ -1,5 +1,6 @@
 // The link to the arm and to the server: link state (also in the header), the stream's state,
-// the API token, the serial ports, connect and disconnect, and who holds the control lease.
+// the API token, the serial ports, connect and disconnect, who holds the control lease, and the
+// MQTT broker's link.
 import { $, el } from './dom.js';
 import * as api from './api-client.js';
 import * as store from './store.js';
@@ -25,6 +26,25 @@ function showLink(link) {
   }
   $('#link-url').textContent = link.url ? `at ${link.url}` : '';
   $('#link-message').textContent = link.message ?? '';
+}
+
+// Whether this cell reaches its MQTT broker, and what waits in the outbox when it does not.
+function showMqtt(mqtt) {
+  const badge = $('#mqtt-state');
+  if (!mqtt) {
+    badge.textContent = 'not configured';
+    badge.dataset.tone = 'idle';
+    $('#mqtt-detail').textContent = '';
+    return;
+  }
+  const waiting = mqtt.outbox?.depth ?? 0;
+  badge.textContent = mqtt.connected ? 'connected' : 'unreachable';
+  badge.dataset.tone = mqtt.connected ? 'ok' : 'bad';
+  const parts = [`cell ${mqtt.cell} at ${mqtt.broker}`];
+  if (waiting > 0) parts.push(`${waiting} sorted object${waiting === 1 ? '' : 's'} waiting to be delivered`);
+  if (mqtt.outbox?.dropped_total > 0) parts.push(`${mqtt.outbox.dropped_total} dropped past the outbox's bounds`);
+  if (!mqtt.connected && mqtt.last_error) parts.push(mqtt.last_error);
+  $('#mqtt-detail').textContent = parts.join('; ');
 }
 
 function showStream(ws) {
@@ -105,6 +125,7 @@ export function mountConnectionPanel() {
   $('#lease-take').addEventListener('click', takeLease);
   $('#lease-release').addEventListener('click', releaseLease);
   store.on('link', showLink);
+  store.on('mqtt', showMqtt);
   store.on('ws', showStream);
   store.on('auth', showAuth);
   store.on('lease', showLease);

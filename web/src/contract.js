@@ -101,6 +101,8 @@ const SHAPES = {
   mode: { number: 'integer', name: 'string', summary: 'string', destinations: 'object', placement: 'string' },
   error: { code: 'string', message: 'string', field: 'string|absent', step: 'string|absent', zone: 'string|absent', link: 'string|absent' },
   supply: { budget_ma: 'integer', moving_ma: 'integer', planned_peak_ma: 'integer|null', measured_ma: 'number|null' },
+  mqtt: { broker: 'string', cell: 'string', topic_prefix: 'string', page_url: 'string|null', connected: 'boolean', last_error: 'string|null', outbox: 'object' },
+  mqttOutbox: { depth: 'integer', in_flight: 'integer', delivered_total: 'integer', dropped_total: 'integer', oldest_age_s: 'number', last_delivery_lag_s: 'number' },
   statics: { payload_g: 'number', joints: 'array', max_payload_g: 'number|null', limiting_joint: 'string|null', overloaded: 'string|absent' },
   staticsJoint: { name: 'string', torque_kgcm: 'number', rated_kgcm: 'number', ratio: 'number', within_rating: 'boolean' },
   workspace: { max_radius_mm: 'number', z_min_mm: 'number', z_max_mm: 'number', envelope: 'array' },
@@ -136,6 +138,11 @@ const SHAPES = {
   programRun: { id: 'integer', program: 'string', version: 'integer', state: 'string', step_mode: 'boolean', step: 'string|null', pass: 'array', steps_done: 'integer', steps_total: 'integer', message: 'string', started_at: 'string', ended_at: 'string|null' },
   programRuns: { runs: 'array', total: 'integer' },
   flash: { state: 'string', port: 'string', phase: 'string', percent: 'integer', baud: 'integer|null', image_version: 'string|null', board_version: 'string|null', started_at: 'string|null', finished_at: 'string|null', avrdude_ms: 'integer|null', error: 'object|null' },
+  fleet: { broker: 'object', cells: 'array' },
+  fleetBroker: { url: 'string', connected: 'boolean', last_error: 'string|null' },
+  fleetCell: { cell: 'string', online: 'boolean|null', link: 'string|null', job: 'object|null', objects_per_minute: 'integer', counts: 'object|null', page_url: 'string|null', last_seen: 'string' },
+  fleetJob: { id: 'integer', mode: 'integer', status: 'string', step: 'string|null' },
+  counts: { short: 'integer', tall: 'integer', flagged: 'integer', dropped: 'integer', sorted: 'integer' },
 };
 
 export function readLink(raw, where = 'link') {
@@ -188,7 +195,7 @@ export function readLeaseGrant(raw, where = 'POST /api/lease') {
 }
 
 export function readStatus(raw, where = 'GET /api/status') {
-  const status = read(raw, where, { link: 'object', device: 'object', joints: 'array', gripper: 'object', pose: 'object|null', ir: 'object|null', job: 'object|null', lease: 'object', supply: 'object' });
+  const status = read(raw, where, { link: 'object', device: 'object', joints: 'array', gripper: 'object', pose: 'object|null', ir: 'object|null', job: 'object|null', lease: 'object', supply: 'object', mqtt: 'object|null' });
   return {
     link: status.link && readLink(status.link, `${where}.link`),
     device: status.device && readDevice(status.device, `${where}.device`),
@@ -199,7 +206,14 @@ export function readStatus(raw, where = 'GET /api/status') {
     job: status.job && readJob(status.job, `${where}.job`),
     lease: status.lease && readLease(status.lease, `${where}.lease`),
     supply: status.supply && readSupply(status.supply, `${where}.supply`),
+    mqtt: status.mqtt && readMqtt(status.mqtt, `${where}.mqtt`),
   };
+}
+
+// The broker link (GET /api/status `mqtt`, docs/fleet.md): null unless armd publishes to one.
+export function readMqtt(raw, where = 'mqtt') {
+  const mqtt = read(raw, where, SHAPES.mqtt);
+  return { ...mqtt, outbox: mqtt.outbox && read(mqtt.outbox, `${where}.outbox`, SHAPES.mqttOutbox) };
 }
 
 // The supply's figures (GET /api/status, the `supply` topic): mA throughout.
@@ -567,4 +581,23 @@ export function readProgramRuns(raw, where = 'GET /api/program-runs') {
 export function readErrorBody(raw, where) {
   const body = read(raw, where, { error: 'object' });
   return body.error ? read(body.error, `${where}.error`, SHAPES.error) : { code: null, message: null, field: null, step: null };
+}
+
+// The plant view (`armd fleet serve`: GET /api/fleet, the `fleet` topic; docs/fleet.md "Plant
+// view"): the view's broker, and every cell with what has not arrived yet as null.
+export function readFleet(raw, where = 'GET /api/fleet') {
+  const fleet = read(raw, where, SHAPES.fleet);
+  return {
+    broker: fleet.broker && read(fleet.broker, `${where}.broker`, SHAPES.fleetBroker),
+    cells: list(fleet.cells ?? [], `${where}.cells`).map((cell, i) => readFleetCell(cell, `${where}.cells[${i}]`)),
+  };
+}
+
+function readFleetCell(raw, where) {
+  const cell = read(raw, where, SHAPES.fleetCell);
+  return {
+    ...cell,
+    job: nullable(cell.job, `${where}.job`, (job, at) => read(job, at, SHAPES.fleetJob)),
+    counts: nullable(cell.counts, `${where}.counts`, (counts, at) => read(counts, at, SHAPES.counts)),
+  };
 }

@@ -19,7 +19,7 @@ function nextPollMs(refused) {
 
 function applyStatus(status) {
   for (const [key, value] of Object.entries(status)) {
-    if (value !== null || key === 'job') store.set(key, value);
+    if (value !== null || key === 'job' || key === 'mqtt') store.set(key, value);
   }
 }
 

@@ -295,6 +295,47 @@ class Link(TypedDict):
     url: str
 
 
+class MqttObjectMessage(TypedDict):
+    cell: str
+    object: SortedObject
+
+
+class MqttOutbox(TypedDict):
+    delivered_total: int
+    depth: int
+    dropped_total: int
+    in_flight: int
+    last_delivery_lag_s: float
+    oldest_age_s: float
+
+
+class MqttRequest(TypedDict):
+    body: NotRequired[Any]
+    client: str
+    id: Union[str, int]
+    lease_id: NotRequired[str]
+    method: Literal['GET', 'POST', 'PUT', 'DELETE']
+    path: str
+    token: NotRequired[str]
+
+
+class MqttResponse(TypedDict):
+    error: NotRequired[Error]
+    id: Union[str, int, None]
+    result: NotRequired[Any]
+    status: int
+
+
+class MqttState(TypedDict):
+    broker: str
+    cell: str
+    connected: bool
+    last_error: Union[str, None]
+    outbox: MqttOutbox
+    page_url: Union[str, None]
+    topic_prefix: str
+
+
 class ObjectPage(TypedDict):
     rows: list[SortedObject]
     total: int
@@ -589,6 +630,7 @@ class Status(TypedDict):
     joints: list[Joint]
     lease: LeaseState
     link: Link
+    mqtt: Union[MqttState, None]
     pose: Union[Pose, None]
     supply: Supply
 
