@@ -14,7 +14,7 @@ add_library(armd_test_broker STATIC broker.cpp)
 target_include_directories(armd_test_broker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 armd_warnings(armd_test_broker)
 
-add_executable(armd_mqtt_tests subscriber.cpp cell_test.cpp)
+add_executable(armd_mqtt_tests subscriber.cpp cell_test.cpp fleet_test.cpp)
 target_link_libraries(armd_mqtt_tests PRIVATE armd_test_broker armd_app_test_support PkgConfig::LIBMOSQUITTO GTest::gtest_main Threads::Threads)
 add_dependencies(armd_mqtt_tests armd)
 armd_warnings(armd_mqtt_tests)
@@ -22,3 +22,4 @@ gtest_discover_tests(armd_mqtt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mqtt
 # The plant view (`armd fleet`) against the broker and two cells.
 target_sources(armd_mqtt_tests PRIVATE plant_view_test.cpp)
 target_compile_definitions(armd_mqtt_tests PRIVATE ARMD_BINARY="$<TARGET_FILE:armd>")
+target_compile_definitions(armd_mqtt_tests PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
