@@ -60,9 +60,25 @@ void add_user(const fs::path& passwd, const std::string& user) {
     if (std::system(command.c_str()) != 0) throw std::runtime_error("failed: " + command);
 }
 
+void run(const std::string& command) {
+    if (std::system((command + " >/dev/null 2>&1").c_str()) != 0) throw std::runtime_error("failed: " + command);
+}
+
+// A CA and a server certificate for 127.0.0.1 (as an IP subject alternative name, which the
+// client checks), with openssl; returns the listener's TLS lines.
+std::string make_certificates(const fs::path& dir) {
+    const std::string d = dir.string();
+    run("openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj '/CN=armd test CA' -keyout " + d + "/ca.key -out " + d + "/ca.pem");
+    run("openssl req -newkey rsa:2048 -nodes -subj '/CN=127.0.0.1' -keyout " + d + "/server.key -out " + d + "/server.csr");
+    write_file(dir / "san.ext", "subjectAltName=IP:127.0.0.1\n");
+    run("openssl x509 -req -days 2 -in " + d + "/server.csr -CA " + d + "/ca.pem -CAkey " + d + "/ca.key -CAcreateserial -extfile " +
+        d + "/san.ext -out " + d + "/server.pem");
+    return "cafile " + d + "/ca.pem\ncertfile " + d + "/server.pem\nkeyfile " + d + "/server.key\n";
+}
+
 }  // namespace
 
-Broker::Broker(std::string prefix) : port_(free_port()) {
+Broker::Broker(std::string prefix, bool tls) : port_(free_port()), tls_(tls) {
     std::random_device seed;
     dir_ = fs::temp_directory_path() / ("armd-broker-" + std::to_string(seed()));
     fs::create_directories(dir_);
@@ -77,7 +93,7 @@ Broker::Broker(std::string prefix) : port_(free_port()) {
     const passwd* me = ::getpwuid(::geteuid());
     write_file(dir_ / "mosquitto.conf",
                "user " + std::string(me ? me->pw_name : "root") + "\n"
-               "listener " + std::to_string(port_) + " 127.0.0.1\n"
+               "listener " + std::to_string(port_) + " 127.0.0.1\n" + (tls ? make_certificates(dir_) : std::string()) +
                "allow_anonymous false\n"
                "password_file " + (dir_ / "passwd").string() + "\n"
                "acl_file " + (dir_ / "acl").string() + "\n"

@@ -16,13 +16,16 @@ namespace armd::mqtt::test {
 
 class Broker {
 public:
-    explicit Broker(std::string prefix = "armd");
+    // With tls, the only listener speaks MQTT over TLS (mqtts://) with a certificate for
+    // 127.0.0.1 signed by a CA made for this broker (ca_file()).
+    explicit Broker(std::string prefix = "armd", bool tls = false);
     ~Broker();
     Broker(const Broker&) = delete;
     Broker& operator=(const Broker&) = delete;
 
     std::uint16_t port() const { return port_; }
-    std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+    std::string url() const { return (tls_ ? "mqtts://127.0.0.1:" : "mqtt://127.0.0.1:") + std::to_string(port_); }
+    std::filesystem::path ca_file() const { return dir_ / "ca.pem"; }
     const std::filesystem::path& dir() const { return dir_; }
     // A file holding `user`'s password, for armd's --mqtt-password-file.
     std::filesystem::path password_file(const std::string& user) const;
@@ -41,6 +44,7 @@ private:
 
     std::filesystem::path dir_;
     std::uint16_t port_ = 0;
+    bool tls_ = false;
     pid_t pid_ = -1;
 };
 

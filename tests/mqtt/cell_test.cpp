@@ -245,5 +245,21 @@ TEST_F(MqttCell, ArmdSortsWhileTheBrokerIsAwayAndDeliversOnItsReturn) {
     EXPECT_TRUE(eventually([&] { return cell_->get("/api/status").json()["mqtt"]["outbox"]["depth"] == 0; }));
 }
 
+TEST(MqttTls, ACellReachesAnMqttsBrokerThroughItsCaAndRefusesOneItCannotTrust) {
+    Broker broker("armd", true);
+    auto args = cell_args(broker, "tls-cell");
+    args.insert(args.end(), {"--mqtt-ca", broker.ca_file().string()});
+    ServeProcess trusting(args);
+    EXPECT_TRUE(eventually([&] { return trusting.get("/api/status").json()["mqtt"]["connected"] == true; }))
+        << trusting.get("/api/status").json()["mqtt"].dump();
+    // The system's CAs do not know this broker's: the handshake fails, and the status says why.
+    ServeProcess untrusting(cell_args(broker, "no-ca-cell"));
+    EXPECT_TRUE(eventually([&] {
+        const auto mqtt = untrusting.get("/api/status").json()["mqtt"];
+        return mqtt["connected"] == false && mqtt["last_error"].is_string();
+    }));
+    EXPECT_EQ(untrusting.get("/api/status").json()["mqtt"]["connected"], false);
+}
+
 }  // namespace
 }  // namespace armd::mqtt::test
