@@ -17,17 +17,6 @@ using boost::asio::awaitable;
 
 namespace {
 
-// What a browser on the LAN calls this machine: its host name, and the name mDNS gives it.
-std::vector<std::string> machine_names() {
-    char name[256] = {};
-    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return {};
-    std::string host(name);
-    std::vector<std::string> names{host};
-    if (const auto dot = host.find('.'); dot != std::string::npos) names.push_back(host.substr(0, dot));
-    names.push_back(names.back() + ".local");
-    return names;
-}
-
 api::ServerConfig server_config(const ServeOptions& o) {
     api::ServerConfig config;
     config.address = o.address;
@@ -74,11 +63,6 @@ Result<store::Store> open_store(const std::filesystem::path& db) {
     if (!runs) return runs.error();
     if (*runs > 0) log::warn("store.interrupted_program_runs", {{"count", static_cast<long long>(*runs)}});
     return store;
-}
-
-std::string host_name() {
-    const auto names = machine_names();  // the host name first
-    return names.empty() ? "localhost" : names.front().substr(0, names.front().find('.'));
 }
 
 // Where a plant's view links to this cell: the address it listens on, or the machine's name when

@@ -80,22 +80,9 @@ int bad_setting(const Error& error) {
     return kExitUsage;
 }
 
-// What a browser on the LAN calls this machine: its host name, and the name mDNS gives it.
-std::vector<std::string> machine_names() {
-    char name[256] = {};
-    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return {};
-    std::string host(name);
-    std::vector<std::string> names{host};
-    if (const auto dot = host.find('.'); dot != std::string::npos) names.push_back(host.substr(0, dot));
-    names.push_back(names.back() + ".local");
-    return names;
-}
-
 // Unique per process: two views with one client id would take the broker's session from each other.
 std::string default_client_id() {
-    const auto names = machine_names();  // the host name first
-    const std::string host = names.empty() ? "localhost" : names.front().substr(0, names.front().find('.'));
-    return "armd-fleet-" + host + "-" + std::to_string(::getpid());
+    return "armd-fleet-" + host_name() + "-" + std::to_string(::getpid());
 }
 
 // resolve_mqtt_config names the config file's member at fault; here the flag is what was typed.

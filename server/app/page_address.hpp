@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace armd::app {
 
@@ -12,5 +13,11 @@ namespace armd::app {
 // "#token=TOKEN" when a token is given.
 std::string page_address(std::string_view host, std::uint16_t port, bool https,
                          std::string_view token = {});
+
+// What a browser on the LAN calls this machine: its host name, the name without its domain, and
+// the name mDNS gives it, the host name first; empty when the host has no name.
+std::vector<std::string> machine_names();
+// The host name without its domain; "localhost" when the host has no name.
+std::string host_name();
 
 }  // namespace armd::app
