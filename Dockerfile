@@ -22,7 +22,9 @@ COPY . .
 RUN scripts/deps && scripts/build && scripts/stage-runtime /opt/armd
 
 FROM build AS test
-RUN scripts/test
+# The suite against the simulated arm; the fuzzers' clang build is the host's CI phase, not
+# repeated here, which keeps the two runs together inside CI's hour.
+RUN ARMD_TEST_FUZZ=0 scripts/test
 
 FROM docker.io/library/debian:bookworm AS runtime
 COPY --from=build /opt/armd /opt/armd

@@ -17,6 +17,7 @@ add_library(armd_sim
     sim_host.cpp
     sim_object.cpp
     simulator.cpp
+    ssc32u_board.cpp
     tcp_port.cpp
     unit.cpp
     world.cpp)

@@ -1,7 +1,8 @@
 #pragma once
-// A simulated BotBoarduino as the world and the port see it: bytes in and out, servo pulses
-// out, the IR sensor's voltage in, reset. Two implementations: the firmware's portable core on
-// the host (CoreBoard) and the real .elf in simavr (AvrBoard).
+// A simulated servo board as the world and the port see it: bytes in and out, servo pulses
+// out, the IR sensor's voltage in, reset. A BotBoarduino running armd's firmware, as its portable
+// core on the host (CoreBoard) or the real .elf in simavr (AvrBoard); or a stock Lynxmotion
+// SSC-32U with its own command set (Ssc32uBoard).
 #include <array>
 #include <cstdint>
 #include <functional>

@@ -31,6 +31,13 @@ World make_world(arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenar
 }
 
 std::unique_ptr<Board> make_board(const SimOptions& options) {
+    if (options.board == BoardKind::ssc32u) {
+        // The SSC-32U runs Lynxmotion's firmware, not armd's: there is no image to load.
+        if (options.firmware_elf || options.bootloader_hex) {
+            throw std::runtime_error("an SSC-32U takes no firmware image or bootloader (those are the BotBoarduino's)");
+        }
+        return std::make_unique<Ssc32uBoard>(options.ssc32u);
+    }
     if (options.firmware_elf || options.bootloader_hex) {
         return std::make_unique<AvrBoard>(AvrImage{options.firmware_elf, options.bootloader_hex}, options.boot_delay_ms);
     }

@@ -1,6 +1,7 @@
 #pragma once
-// The simulated arm: a board (the firmware core, or the real .elf in simavr) driving the world
-// model, reachable through a pty and/or TCP, with faults that can be switched on while it runs.
+// The simulated arm: a board (the firmware core, the real .elf in simavr, or an SSC-32U servo
+// controller) driving the world model, reachable through a pty and/or TCP, with faults that can
+// be switched on while it runs.
 // Runs on one io_context thread; simulated time advances at time_factor times wall time, and the
 // board and the world are stepped in small slices of it, so a fast run is the same run.
 #include <boost/asio/io_context.hpp>
@@ -14,10 +15,15 @@
 #include "sim/board.hpp"
 #include "sim/line_faults.hpp"
 #include "sim/port.hpp"
+#include "sim/ssc32u_board.hpp"
 #include "sim/unit.hpp"
 #include "sim/world.hpp"
 
 namespace armd::sim {
+
+// Which board drives the servos: the BotBoarduino running armd's firmware (its core, or the
+// .elf in simavr), or a Lynxmotion SSC-32U with its own command set (sim/ssc32u_board.hpp).
+enum class BoardKind { botboarduino, ssc32u };
 
 struct SimOptions {
     double time_factor = 1.0;  // simulated seconds per wall second
@@ -29,6 +35,8 @@ struct SimOptions {
     // ELF, if any, is only what the flash holds at power-on.
     std::optional<std::filesystem::path> bootloader_hex;
     std::uint32_t boot_delay_ms = 500;  // without a bootloader image: its modelled wait after a reset
+    BoardKind board = BoardKind::botboarduino;
+    Ssc32uSettings ssc32u;  // with board == ssc32u, which has no firmware image or bootloader
     unsigned seed = 1;
     std::optional<Unit> unit;  // the arm as built differs from the config so: sim/unit.hpp
 };
@@ -41,7 +49,9 @@ struct LineCounters {
 
 class Simulator {
 public:
-    // Throws std::runtime_error when the firmware cannot be loaded or no pty can be made.
+    // Throws std::runtime_error when the firmware cannot be loaded, an SSC-32U is given a firmware
+    // image or bootloader, or no pty can be made; std::invalid_argument for SSC-32U settings the
+    // board does not have.
     Simulator(boost::asio::io_context& io, arm::ArmConfig arm, sensor::SensorModel sensor, Scenario scenario,
               SimOptions options);
     ~Simulator();

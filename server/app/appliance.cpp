@@ -40,6 +40,7 @@ device::DeviceOptions device_options(const AppConfig& c, double time_factor) {
     const double factor = std::max(1.0, time_factor);
     options.settings.watchdog_ms = static_cast<int>(std::min(60000.0, options.settings.watchdog_ms * factor * 2));
     options.settings.report_ms = 40;
+    options.board_time_factor = factor;
     return options;
 }
 
@@ -164,18 +165,19 @@ Status Appliance::start() {
         sim::SimOptions sim_options;
         sim_options.time_factor = options_.time_factor;
         sim_options.unit = unit_;
+        sim_options.board = options_.sim_board == device::BoardKind::ssc32u ? sim::BoardKind::ssc32u : sim::BoardKind::botboarduino;
         // The world is the arm as built, however armd has it calibrated.
         sim_ = std::make_unique<sim::SimHost>(config_.nominal_arm, config_.nominal_sensor, *scenario_, sim_options);
         domain_.sim_truth = [this] { return sim_->truth(); };
         domain_.sim_current_ma = [this] { return sim_->call([](sim::Simulator& s) { return s.world().current_a() * 1000; }); };
-        domain_.device_url = sim_->pty_path();
+        domain_.device_url = (options_.sim_board == device::BoardKind::ssc32u ? "ssc32u:" : "") + sim_->pty_path();
         log::info("sim.started", {{"pty", sim_->pty_path()}, {"time_factor", options_.time_factor}});
     }
     if (auto added = routes::add_routes(*server_, domain_); !added) return added;
     topics_->bind();
     metrics_->bind();
     if (!domain_.device_url.empty()) {
-        device_->connect(domain_.device_url);
+        if (auto connected = device_->connect(domain_.device_url); !connected) return connected;
     }
     if (auto started = server_->start(); !started) return started;
     if (mqtt_config_) {
@@ -194,13 +196,15 @@ Status Appliance::start() {
 awaitable<Status> Appliance::connect(std::string url) {
     if (sorting_->busy()) co_return make_error("job_running", "a job is running; stop it before reconnecting");
     if (firmware_->busy()) co_return make_error("flash_running", "the board is being flashed; wait for it to finish");
+    if (auto board = device::parse_board_url(url); !board) co_return board.error();
     sorting_->motion().cancel(make_error("link_down", "the link is being replaced"));
     attach(std::move(url));
     co_return Ok{};
 }
 
+// The URL was checked (by serve's options, the connect route, or as the simulator's own).
 void Appliance::attach(std::string url) {
-    device_->connect(url);
+    (void)device_->connect(url);
     domain_.device_url = std::move(url);
     log::info("device.connect", {{"url", domain_.device_url}});
 }

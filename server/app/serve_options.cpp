@@ -14,8 +14,10 @@ namespace armd::app {
 const char* const kServeUsage =
     "usage: armd serve [options]\n"
     "  --listen HOST:PORT     where to serve HTTP (default 127.0.0.1:8080)\n"
-    "  --device URL           the board: serial port, pty or tcp://host:port\n"
+    "  --device URL           the board: serial port, pty or tcp://host:port for armd's firmware;\n"
+    "                         ssc32u:PORT[?baud=N][&ir=A..H] for a stock SSC-32U (docs/device.md)\n"
     "  --sim                  start the simulated arm in-process and connect to it\n"
+    "  --sim-board KIND       the simulated board: botboarduino (default) or ssc32u\n"
     "  --scenario FILE        the simulator's scenario (default config/scenarios/default.json)\n"
     "  --time-factor N        simulated seconds per wall second (default 1)\n"
     "  --unit FILE            the simulated arm as built: its servos' and sensor's variation\n"
@@ -84,6 +86,20 @@ Status unit_seed(ServeOptions& o, std::string_view value) {
     return Ok{};
 }
 
+Status device_url(ServeOptions& o, std::string_view value) {
+    if (auto board = device::parse_board_url(value); !board) return make_error("usage", "--device: " + board.error().message);
+    o.device_url = std::string(value);
+    return Ok{};
+}
+
+Status sim_board(ServeOptions& o, std::string_view value) {
+    if (value == "botboarduino") o.sim_board = device::BoardKind::botboarduino;
+    else if (value == "ssc32u") o.sim_board = device::BoardKind::ssc32u;
+    else return make_error("usage", "--sim-board must be botboarduino or ssc32u, not '" + std::string(value) + "'");
+    o.sim_board_given = true;
+    return Ok{};
+}
+
 Setter path(std::filesystem::path ServeOptions::*member) {
     return [member](ServeOptions& o, std::string_view v) {
         o.*member = std::filesystem::path(v);
@@ -94,7 +110,8 @@ Setter path(std::filesystem::path ServeOptions::*member) {
 const std::map<std::string_view, Setter>& valued() {
     static const std::map<std::string_view, Setter> kValued = {
         {"--listen", listen},
-        {"--device", [](ServeOptions& o, std::string_view v) { o.device_url = std::string(v); return Status(Ok{}); }},
+        {"--device", device_url},
+        {"--sim-board", sim_board},
         {"--scenario", path(&ServeOptions::scenario)},
         {"--time-factor", time_factor},
         {"--unit", [](ServeOptions& o, std::string_view v) { o.unit_file = std::filesystem::path(v); return Status(Ok{}); }},
@@ -180,6 +197,7 @@ Result<ServeOptions> parse_serve_options(Args args) {
     }
     if (options.sim && options.device_url) return make_error("usage", "give --sim or --device, not both");
     if (options.unit_file && options.unit_seed) return make_error("usage", "give --unit or --unit-seed, not both");
+    if (options.sim_board_given && !options.sim) return make_error("usage", "--sim-board names the simulated board: it needs --sim");
     if ((options.unit_file || options.unit_seed) && !options.sim)
         return make_error("usage", "--unit and --unit-seed describe the simulated arm: they need --sim");
     if (auto pair = check_tls_pair(options); !pair) return pair.error();

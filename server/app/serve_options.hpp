@@ -8,6 +8,7 @@
 #include "app/subcommands.hpp"
 #include "common/log.hpp"
 #include "common/result.hpp"
+#include "device/board_url.hpp"
 #include "mqtt/mqtt_config.hpp"
 
 namespace armd::app {
@@ -17,6 +18,9 @@ struct ServeOptions {
     std::uint16_t port = 8080;
     std::optional<std::string> device_url;
     bool sim = false;
+    // Which board the simulator is: armd's firmware on a BotBoarduino, or a stock SSC-32U.
+    device::BoardKind sim_board = device::BoardKind::botboarduino;
+    bool sim_board_given = false;
     std::filesystem::path scenario;  // the simulator's; empty: the shipped default
     // The simulated arm as built (sim/unit.hpp), at most one of the two; neither: the config's.
     std::optional<std::filesystem::path> unit_file;

@@ -12,18 +12,23 @@ target_link_libraries(armd_device_codec PUBLIC armd_common)
 armd_warnings(armd_device_codec)
 
 add_library(armd_device
+    board_core.cpp
     board_settings.cpp
+    board_url.cpp
     command_error.cpp
     device.cpp
-    device_connection.cpp
-    device_handshake.cpp
-    device_io.cpp
-    device_requests.cpp
     device_state.cpp
+    firmware_connection.cpp
+    firmware_handshake.cpp
+    firmware_io.cpp
+    firmware_requests.cpp
     ir_ring.cpp
     pty_transport.cpp
     serial_ports.cpp
     serial_transport.cpp
+    ssc32u_line.cpp
+    ssc32u_link.cpp
+    ssc32u_motion.cpp
     state_publisher.cpp
     tcp_transport.cpp
     transport.cpp)

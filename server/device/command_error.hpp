@@ -14,6 +14,10 @@ inline constexpr const char* timeout = "timeout";          // no reply within th
 inline constexpr const char* link_down = "link_down";      // not connected, or lost while waiting
 inline constexpr const char* board_reset = "board_reset";  // the board restarted under the command
 inline constexpr const char* invalid_argument = "invalid_argument";  // refused before the wire
+// The board connected cannot do it (an SSC-32U asked for armd firmware's settings, say).
+inline constexpr const char* unsupported = "board_unsupported";
+// An SSC-32U's pulses read back other than sent, again after every resend.
+inline constexpr const char* readback_mismatch = "readback_mismatch";
 
 // What the host makes of one firmware status (docs/protocol.md).
 struct FirmwareErrorKind {

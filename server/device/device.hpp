@@ -15,6 +15,7 @@
 #include "arm/arm_config.hpp"
 #include "arm/servo_target.hpp"
 #include "common/result.hpp"
+#include "device/board_url.hpp"
 #include "device/board_settings.hpp"
 #include "device/command_error.hpp"
 #include "device/device_state.hpp"
@@ -26,7 +27,7 @@ namespace armd::device {
 using namespace std::chrono_literals;
 
 struct DeviceOptions {
-    std::string url;  // serial port path, pty path or tcp://host:port
+    std::string url;  // a board URL (board_url.hpp): the kind, then a port path, pty or tcp://host:port
     BoardSettings settings;
     std::chrono::milliseconds banner_timeout = 3000ms;  // an Arduino's bootloader takes ~1-2 s
     // No banner this soon after opening: the board may not have reset (DTR stayed up), so ask.
@@ -37,6 +38,9 @@ struct DeviceOptions {
     std::chrono::milliseconds reconnect_initial = 100ms;
     std::chrono::milliseconds reconnect_max = 2000ms;
     std::size_t ir_capacity = 256;
+    // How much faster than the host's clock the board's runs: a simulator's time factor, 1 on a
+    // real board. An SSC-32U is polled on the host's clock, so its poll periods shrink by it.
+    double board_time_factor = 1.0;
 };
 
 struct CommandReply {
@@ -44,7 +48,7 @@ struct CommandReply {
 };
 using CommandResult = Result<CommandReply>;
 
-class DeviceCore;
+class BoardCore;
 
 class Device {
 public:
@@ -58,16 +62,18 @@ public:
     void start();
     void stop();
     // Ends the current link, if any, and starts one to `url`: the same Device, its subscribers
-    // and its counters serve every board the operator connects to.
-    void connect(std::string url);
+    // and its counters serve every board the operator connects to, of either kind. Error code:
+    // "bad_url" (and the link is left as it was).
+    Status connect(const std::string& url);
+    BoardKind board_kind() const;
     // A new calibration: the joint angles the state reports are read through it from now on,
     // and every move is checked against its pulse ranges, which the next handshake or
     // save_settings() writes into the board's EEPROM.
     void set_arm(arm::ArmConfig arm);
-    // What the board is made to hold.
+    // What the board is made to hold (armd's firmware); on an SSC-32U, what armd enforces for it.
     const BoardSettings& settings() const;
     // The saved settings the board holds otherwise, written; the rest spared their EEPROM
-    // cycles. Error codes: errors::link_down, the board's.
+    // cycles. Error codes: errors::link_down, errors::unsupported (an SSC-32U keeps none), the board's.
     boost::asio::awaitable<Status> save_settings();
     // This sensor's curve: the distance of every IR sample from now on is read through it.
     void set_sensor(sensor::SensorModel sensor);
@@ -87,7 +93,8 @@ public:
     boost::asio::awaitable<CommandResult> limp(int channel);
     boost::asio::awaitable<CommandResult> hold();
     boost::asio::awaitable<CommandResult> clear_alarm();
-    // Any command line, framed with a sequence number and checksum.
+    // Any command line of armd's protocol, framed with a sequence number and checksum.
+    // Error code errors::unsupported on an SSC-32U, which speaks another.
     boost::asio::awaitable<CommandResult> send(std::string command);
     // The real-time `!`, sent ahead of any queued line; done when the board reports Estop.
     boost::asio::awaitable<Status> emergency_stop();
@@ -101,7 +108,14 @@ public:
                                                                        std::chrono::milliseconds timeout);
 
 private:
-    std::shared_ptr<DeviceCore> core_;
+    std::shared_ptr<BoardCore> make_core(BoardKind kind) const;
+
+    boost::asio::any_io_executor executor_;
+    DeviceOptions options_;
+    arm::ArmConfig arm_;
+    sensor::SensorModel sensor_;
+    std::shared_ptr<StatePublisher> publisher_ = std::make_shared<StatePublisher>();
+    std::shared_ptr<BoardCore> core_;
 };
 
 }  // namespace armd::device

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "device/board_url.hpp"
 #include "device/device_messages.hpp"
 #include "device/ir_ring.hpp"
 
@@ -30,6 +31,8 @@ struct LinkCounters {
 };
 
 struct DeviceState {
+    BoardKind board = BoardKind::botboarduino;
+    std::uint32_t baud = 0;  // the rate the link runs at; 0 before a board answered
     LinkState link = LinkState::disconnected;
     std::string reason;  // why the link is in its state, for people
     std::optional<BannerLine> banner;

@@ -13,6 +13,7 @@ struct IrSample {
     std::uint32_t board_time_ms = 0;
     std::uint16_t raw = 0;
     double volts = 0.0;
+    double step_volts = 0.0;  // one count of the board's converter: 10 bits on armd's, 8 on an SSC-32U
     sensor::DistanceReading distance{};
 };
 

@@ -36,15 +36,16 @@ Error sp_error(const std::string& path, const char* step) {
     return error;
 }
 
-bool configure_8n1(sp_port* port) {
-    return sp_set_baudrate(port, 115200) == SP_OK && sp_set_bits(port, 8) == SP_OK &&
+bool configure_8n1(sp_port* port, std::uint32_t baud) {
+    return sp_set_baudrate(port, static_cast<int>(baud)) == SP_OK && sp_set_bits(port, 8) == SP_OK &&
            sp_set_parity(port, SP_PARITY_NONE) == SP_OK && sp_set_stopbits(port, 1) == SP_OK &&
            sp_set_flowcontrol(port, SP_FLOWCONTROL_NONE) == SP_OK;
 }
 
 }  // namespace
 
-Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor executor, const std::string& path) {
+Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor executor, const std::string& path,
+                                                std::uint32_t baud) {
     sp_port* raw = nullptr;
     if (sp_get_port_by_name(path.c_str(), &raw) != SP_OK) return sp_error(path, "no such port");
     if (sp_open(raw, SP_MODE_READ_WRITE) != SP_OK) {
@@ -53,7 +54,7 @@ Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor exe
         return error;
     }
     PortHandle port(raw);
-    if (!configure_8n1(port.get())) return sp_error(path, "115200 8N1");
+    if (!configure_8n1(port.get(), baud)) return sp_error(path, (std::to_string(baud) + " 8N1").c_str());
     int fd = -1;
     if (sp_get_port_handle(port.get(), &fd) != SP_OK) return sp_error(path, "handle");
     // Exclusive: a second opener (another armd, a terminal program) would steal replies.

@@ -30,14 +30,15 @@ TransportKind transport_kind(const std::string& url) {
     return is_pty_slave(url) ? TransportKind::pty : TransportKind::serial;
 }
 
-boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_transport(const std::string& url) {
+boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_transport(const std::string& url,
+                                                                          std::uint32_t baud) {
     const auto executor = co_await boost::asio::this_coro::executor;
     switch (transport_kind(url)) {
         case TransportKind::tcp: co_return co_await open_tcp(url);
-        case TransportKind::pty: co_return open_pty(executor, url);
+        case TransportKind::pty: co_return open_pty(executor, url, baud);
         case TransportKind::serial: break;
     }
-    co_return open_serial(executor, url);
+    co_return open_serial(executor, url, baud);
 }
 
 }  // namespace armd::device

@@ -1,7 +1,7 @@
 #pragma once
 // Opening a board by URL: "tcp://host:port" (ser2net-style bridges, armsim --tcp), a pseudo-
 // terminal path (armsim's pty: libserialport refuses ptys, so termios raw mode + Asio), or a
-// serial port path (libserialport: 115200 8N1, exclusive).
+// serial port path (libserialport: 8N1, exclusive), at `baud` (armd's firmware: 115200).
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/awaitable.hpp>
 #include <memory>
@@ -15,7 +15,8 @@ namespace armd::device {
 enum class TransportKind { serial, pty, tcp };
 
 // Error codes: "bad_url", "open_failed", "connect_failed".
-boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_transport(const std::string& url);
+boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_transport(const std::string& url,
+                                                                          std::uint32_t baud = 115200);
 
 // Which opener a URL goes to (a path is a pty when its device is a Unix98 pty slave).
 TransportKind transport_kind(const std::string& url);
@@ -27,8 +28,12 @@ TransportKind transport_kind(const std::string& url);
 bool keep_dtr_on_close(int fd);
 
 // Implementations, one file each.
-Result<std::unique_ptr<ByteStream>> open_pty(boost::asio::any_io_executor executor, const std::string& path);
-Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor executor, const std::string& path);
+// A pty carries its speed in its termios as a real port does, so a simulator can tell a client
+// opened at the wrong one. Error code "bad_baud" for a rate termios has no constant for.
+Result<std::unique_ptr<ByteStream>> open_pty(boost::asio::any_io_executor executor, const std::string& path,
+                                             std::uint32_t baud);
+Result<std::unique_ptr<ByteStream>> open_serial(boost::asio::any_io_executor executor, const std::string& path,
+                                                std::uint32_t baud);
 boost::asio::awaitable<Result<std::unique_ptr<ByteStream>>> open_tcp(const std::string& url);
 
 }  // namespace armd::device

@@ -142,10 +142,24 @@ Check check_port(const std::string& port) {
     return pass("port", port + " is there, accessible and free");
 }
 
+// An SSC-32U runs Lynxmotion's firmware and keeps none of armd's settings: what armd's firmware
+// would have checked on the board, armd now does itself (docs/device.md, "SSC-32U").
+std::vector<Check> ssc32u_board_checks(const device::DeviceState& state) {
+    return {pass("board", "an SSC-32U answering at " + std::to_string(state.baud) + " baud"),
+            pass("firmware", "Lynxmotion firmware " + state.banner->firmware_version + " (armd's firmware is not for this board)"),
+            pass("settings", "limits and the current budget enforced by armd before every group; the board keeps none")};
+}
+
 asio::awaitable<std::vector<Check>> check_board(device::Device& device, const Expectations& expected) {
     std::vector<Check> checks;
     const auto ready = co_await device.wait_ready(kBoardWait);
     const auto& banner = device.state().banner;
+    if (ready && banner && device.board_kind() == device::BoardKind::ssc32u) {
+        checks = ssc32u_board_checks(device.state());
+        checks.push_back(co_await servos_check(device));
+        checks.push_back(co_await sensor_check(device));
+        co_return checks;
+    }
     if (!ready || !banner) {
         checks.push_back(fail("board", "no armd firmware answered within 10 s: " + device.state().reason,
                               "is it the board's port? flash the firmware: armd firmware flash"));

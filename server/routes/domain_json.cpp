@@ -34,7 +34,9 @@ std::optional<arm::JointVector> known_joints(const device::DeviceState& state) {
 }  // namespace
 
 json link_json(const device::DeviceState& state, const std::string& url) {
-    json link = {{"state", device::to_string(state.link)}, {"url", url}, {"message", state.reason}};
+    json link = {{"state", device::to_string(state.link)}, {"url", url}, {"message", state.reason},
+                 {"board", device::to_string(state.board)},
+                 {"baud", state.baud ? json(state.baud) : json(nullptr)}};
     if (state.banner) {
         link["firmware"] = {{"version", state.banner->firmware_version}, {"protocol", state.banner->protocol},
                             {"reset_cause", state.banner->reset_cause}};

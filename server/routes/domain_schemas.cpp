@@ -28,6 +28,10 @@ void add_device(api::Router& r) {
     r.add_schema("Link", object({{"state", text({"disconnected", "connecting", "ready", "fault"})},
                                  {"url", string()},
                                  {"message", string()},
+                                 {"board", with_description(text({"botboarduino", "ssc32u"}),
+                                                            "the kind the URL names: armd's firmware, or an SSC-32U")},
+                                 {"baud", with_description(nullable(integer("baud")),
+                                                           "the rate the board answered at; null before it has")},
                                  optional("firmware", object({{"version", string()},
                                                               {"protocol", integer()},
                                                               {"reset_cause", string()}}))}));

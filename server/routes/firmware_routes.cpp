@@ -32,6 +32,10 @@ api::Response flash(Domain& d, api::RequestContext& ctx) {
     const auto& body = ctx.body_fields();
     const std::string port = body.optional_string("port").value_or(d.device_url);
     if (port.empty()) return domain_error(make_field_error("no_such_port", "port", "no port given, and armd is connected to none"));
+    if (const auto board = device::parse_board_url(port); board && board->kind == device::BoardKind::ssc32u)
+        return domain_error(make_error(device::errors::unsupported,
+                                       "an SSC-32U runs Lynxmotion's own firmware: armd's firmware is only for a "
+                                       "BotBoarduino, and armd drives the SSC-32U as it is"));
     std::optional<std::uint32_t> baud;
     if (const auto b = body.optional_integer("baud")) baud = static_cast<std::uint32_t>(*b);
     if (auto started = d.firmware->start(port, baud); !started) return domain_error(started.error());
@@ -69,7 +73,8 @@ void add_firmware_routes(api::Server& server, Domain& d) {
                          .access = api::Access::control, .body = kFlash, .response_schema = ref("FirmwareFlash"),
                          .success_status = 202,
                          .errors = {{409, {"job_running", "flash_running", "port_busy"}},
-                                    {422, {"no_such_port", "permission_denied", "no_image", "bad_hex", "too_large", "wrong_mcu"}}}},
+                                    {422, {"no_such_port", "permission_denied", "no_image", "bad_hex", "too_large", "wrong_mcu",
+                                           device::errors::unsupported}}}},
                         api::SyncHandler([&d](api::RequestContext& ctx) { return flash(d, ctx); }));
     const json check = object({{"name", text({"board", "firmware", "reset_cause", "settings", "servos", "sensor", "calibration"})},
                                {"ok", boolean()},

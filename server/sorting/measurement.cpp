@@ -31,17 +31,20 @@ Reading summarize(std::span<const device::IrSample> samples, const sensor::Senso
     if (samples.empty()) return r;
     r.first_ms = samples.front().board_time_ms;
     r.last_ms = samples.back().board_time_ms;
-    std::vector<double> raw;
+    std::vector<double> all;
+    double step = 0.0;
     for (const auto& s : samples) {
         r.raw.push_back(s.raw);
-        raw.push_back(s.raw);
+        all.push_back(s.volts);
+        step = std::max(step, s.step_volts);
     }
-    const double centre = median(raw);
-    const double scale = std::max(1.0, kMadToSigma * mad(raw, centre));
+    // In volts, as the board converted them: an SSC-32U's counts are four of the firmware's. The
+    // scale is never tighter than one count, so a sample one count off is no outlier.
+    const double centre = median(all);
+    const double scale = std::max(step, kMadToSigma * mad(all, centre));
     std::vector<double> volts, distances;
-    for (double x : raw) {
-        if (std::abs(x - centre) > settings.outlier_mad_k * scale) continue;
-        const double v = sensor.adc.to_volts(static_cast<std::uint16_t>(x));
+    for (const double v : all) {
+        if (std::abs(v - centre) > settings.outlier_mad_k * scale) continue;
         volts.push_back(v);
         distances.push_back(sensor.curve.distance_at(v).distance_m);
     }

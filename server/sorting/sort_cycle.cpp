@@ -22,10 +22,17 @@ Eigen::Vector3d sensor_hit(const arm::ArmConfig& arm, const arm::JointVector& q)
     return ray.origin_m + t * ray.direction;
 }
 
+// The stuck window counts samples of a 10-bit converter, whose counts the sensor's ripple keeps
+// moving. An SSC-32U's 8-bit counts are four times as coarse, so the ripple leaves a live sensor
+// on one count far more often, and the window is four times as long (docs/device.md).
+int stuck_window(const SortContext& context) {
+    const int coarser = context.device.board_kind() == device::BoardKind::ssc32u ? 4 : 1;
+    return context.config.settings.measurement.stuck_window * coarser;
+}
+
 }  // namespace
 
-SortCycle::SortCycle(SortContext context)
-    : ctx_(context), watch_(context.config.settings.measurement.stuck_window) {}
+SortCycle::SortCycle(SortContext context) : ctx_(context), watch_(stuck_window(context)) {}
 
 awaitable<Status> SortCycle::run(Result<motion::MotionPlan> plan, const char* what) {
     if (!plan) co_return make_error(plan.error().code, std::string(what) + ": " + plan.error().message);
@@ -35,7 +42,7 @@ awaitable<Status> SortCycle::run(Result<motion::MotionPlan> plan, const char* wh
     for (const int raw : report->ir_raw) {
         if (watch_.moving_sample(raw))
             co_return make_error("sensor_stuck", "the IR sensor is stuck: it read " + std::to_string(raw) + " for " +
-                                                     std::to_string(ctx_.config.settings.measurement.stuck_window) +
+                                                     std::to_string(stuck_window(ctx_)) +
                                                      " samples in a row while the arm moved");
     }
     co_return Ok{};

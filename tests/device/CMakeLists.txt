@@ -1,4 +1,5 @@
 add_executable(armd_device_tests
+    board_url_test.cpp
     codec_test.cpp
     move_command_test.cpp
     publisher_test.cpp

@@ -128,9 +128,15 @@ boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, Jo
     EXPECT_FALSE(stack.service().busy());
 }
 
-TEST(JobFaults, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothing) {
+// The link pulled out mid-job, on armd's firmware and on a stock SSC-32U alike.
+class JobFaultsOnBothBoards : public ::testing::TestWithParam<device::BoardKind> {
+protected:
+    device::BoardKind board() const { return GetParam(); }
+};
+
+TEST_P(JobFaultsOnBothBoards, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothing) {
     constexpr int kRounds = 100;
-    Stack stack("fault-rounds.json");
+    Stack stack(testing::StackOptions{"fault-rounds.json", 20.0, {}, board()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -261,6 +267,10 @@ TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
         },
         std::chrono::seconds(240));
 }
+
+INSTANTIATE_TEST_SUITE_P(Boards, JobFaultsOnBothBoards,
+                         ::testing::Values(device::BoardKind::botboarduino, device::BoardKind::ssc32u),
+                         testing::board_name);
 
 }  // namespace
 }  // namespace armd::sorting

@@ -21,6 +21,8 @@ std::vector<device::IrSample> samples(std::vector<int> raws) {
     for (int raw : raws) {
         device::IrSample s;
         s.raw = static_cast<std::uint16_t>(raw);
+        s.volts = kSensor.adc.to_volts(s.raw);
+        s.step_volts = kSensor.adc.to_volts(1) - kSensor.adc.to_volts(0);
         s.board_time_ms = t += 38;
         out.push_back(s);
     }

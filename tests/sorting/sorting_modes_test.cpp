@@ -54,8 +54,16 @@ void expect_sorted(Stack& stack, const JobSnapshot& job, const Expected& expecte
 
 JobParams count_of(SortMode mode) { return JobParams{mode, kObjects, std::nullopt}; }
 
-TEST(SortingModes, ModeOneDropsFiftyObjectsInTheBucket) {
-    Stack stack("fifty-bucket.json");
+// Each mode on armd's firmware and on a stock SSC-32U: the same page of results from both.
+class SortingModes : public ::testing::TestWithParam<device::BoardKind> {
+protected:
+    testing::StackOptions options(std::string scenario) const {
+        return testing::StackOptions{std::move(scenario), 20.0, {}, GetParam()};
+    }
+};
+
+TEST_P(SortingModes, ModeOneDropsFiftyObjectsInTheBucket) {
+    Stack stack(options("fifty-bucket.json"));
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -67,8 +75,8 @@ TEST(SortingModes, ModeOneDropsFiftyObjectsInTheBucket) {
         std::chrono::seconds(150));
 }
 
-TEST(SortingModes, ModeTwoSortsFiftyObjectsIntoTheLeftAndRightBuckets) {
-    Stack stack("fifty-sort.json");
+TEST_P(SortingModes, ModeTwoSortsFiftyObjectsIntoTheLeftAndRightBuckets) {
+    Stack stack(options("fifty-sort.json"));
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -95,9 +103,9 @@ void big_grids(const arm::ArmConfig& arm, SortingConfig& config) {
     config.poses.area_tall = {down_at(0.060, -0.120), {5, 6, {0.026, -0.026}}};
 }
 
-TEST(SortingModes, ModeThreePlacesFiftyObjectsInTheNextFreeSlotOfTheirArea) {
+TEST_P(SortingModes, ModeThreePlacesFiftyObjectsInTheNextFreeSlotOfTheirArea) {
     const auto arm = arm::load_arm_config(ARMD_CONFIG_DIR "/al5d.json").value();
-    Stack stack({"fifty-sort.json", 20.0, [&](SortingConfig& c) { big_grids(arm, c); }});
+    Stack stack({"fifty-sort.json", 20.0, [&](SortingConfig& c) { big_grids(arm, c); }, GetParam()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -112,6 +120,10 @@ TEST(SortingModes, ModeThreePlacesFiftyObjectsInTheNextFreeSlotOfTheirArea) {
         },
         std::chrono::seconds(150));
 }
+
+INSTANTIATE_TEST_SUITE_P(Boards, SortingModes,
+                         ::testing::Values(device::BoardKind::botboarduino, device::BoardKind::ssc32u),
+                         testing::board_name);
 
 }  // namespace
 }  // namespace armd::sorting

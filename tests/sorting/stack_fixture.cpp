@@ -49,11 +49,14 @@ Stack::Stack(StackOptions options) : dir_(fresh_dir()), config_file_(dir_ / "al5
 
     sim::SimOptions sim_options;
     sim_options.time_factor = options.time_factor / kHostSlowdown;
+    const bool ssc32u = options.board == device::BoardKind::ssc32u;
+    sim_options.board = ssc32u ? sim::BoardKind::ssc32u : sim::BoardKind::botboarduino;
     sim_ = std::make_unique<sim::SimHost>(arm_, sensor_, sim::load_scenario(scenario_path(options.scenario)).value(),
                                           sim_options);
 
     device::DeviceOptions device_options;
-    device_options.url = sim_->pty_path();
+    device_options.url = (ssc32u ? "ssc32u:" : "") + sim_->pty_path();
+    device_options.board_time_factor = sim_options.time_factor;
     device_options.settings = device::board_settings_from_arm(arm_);
     // Board time runs time_factor times faster than the host's heartbeat: keep the firmware's
     // watchdog well beyond the heartbeat as the board sees it.
@@ -144,6 +147,10 @@ std::vector<store::SortedObject> Stack::objects_of(std::int64_t job_id) {
 store::HeightClass true_class(double height_mm, const Thresholds& thresholds) {
     const double distance_m = thresholds.baseline_m - height_mm / 1000;
     return distance_m < thresholds.tall_below_m ? store::HeightClass::tall_object : store::HeightClass::short_object;
+}
+
+std::string board_name(const ::testing::TestParamInfo<device::BoardKind>& info) {
+    return std::string(device::to_string(info.param));
 }
 
 }  // namespace armd::sorting::testing

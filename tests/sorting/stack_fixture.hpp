@@ -30,7 +30,11 @@ struct StackOptions {
     std::string scenario;          // a file name in tests/sorting/scenarios or config/scenarios
     double time_factor = 20.0;     // simulated seconds per wall second (a quarter of it under ASan)
     std::function<void(SortingConfig&)> adjust;  // changes to the shipped config before the service starts
+    device::BoardKind board = device::BoardKind::botboarduino;  // which board the simulator is
 };
+
+// For suites run on both boards: the test name's suffix.
+std::string board_name(const ::testing::TestParamInfo<device::BoardKind>& info);
 
 class Stack {
 public:

@@ -12,6 +12,15 @@ import { readLink, readPorts } from './contract.js';
 import { refreshStatus } from './live-state.js';
 import { showError, showTokenPrompt } from './notices.js';
 
+const BOARD_NAMES = { botboarduino: 'armd firmware', ssc32u: 'SSC-32U' };
+
+// Which kind of board the URL names, and the rate it answered at.
+function boardText(link) {
+  if (!link.board) return '';
+  const name = BOARD_NAMES[link.board] ?? link.board;
+  return link.baud ? ` (${name}, ${link.baud} baud)` : ` (${name})`;
+}
+
 const LINK_TONE = { connected: 'ok', ready: 'ok', online: 'ok', connecting: 'warn', handshake: 'warn', reconnecting: 'warn' };
 
 function linkTone(state) {
@@ -24,7 +33,7 @@ function showLink(link) {
     badge.textContent = link.state;
     badge.dataset.tone = linkTone(link.state);
   }
-  $('#link-url').textContent = link.url ? `at ${link.url}` : '';
+  $('#link-url').textContent = link.url ? `at ${link.url}${boardText(link)}` : '';
   $('#link-message').textContent = link.message ?? '';
 }
 

@@ -72,7 +72,7 @@ function nullable(source, where, reader) {
 
 // The shapes, named as docs/rest.md names them; each reader below reads exactly these fields.
 const SHAPES = {
-  link: { state: 'string', url: 'string', message: 'string' },
+  link: { state: 'string', url: 'string', message: 'string', board: 'string', baud: 'integer|null' },
   device: { state: 'string', estop: 'boolean', moving: 'boolean' },
   joint: { name: 'string', angle_deg: 'number|null', pulse_us: 'number', min_deg: 'number', max_deg: 'number', moving: 'boolean' },
   gripper: { opening_mm: 'number|null', pulse_us: 'number', min_mm: 'number', max_mm: 'number', moving: 'boolean' },
@@ -147,7 +147,8 @@ const SHAPES = {
 
 export function readLink(raw, where = 'link') {
   const link = read(raw, where, SHAPES.link);
-  return { state: link.state ?? 'unknown', url: link.url || null, message: link.message || null };
+  return { state: link.state ?? 'unknown', url: link.url || null, message: link.message || null,
+    board: link.board ?? null, baud: link.baud ?? null };
 }
 
 export function readDevice(raw, where = 'device') {

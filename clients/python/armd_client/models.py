@@ -289,6 +289,8 @@ class LinkFirmware(TypedDict):
 
 
 class Link(TypedDict):
+    baud: Union[int, None]
+    board: Literal['botboarduino', 'ssc32u']
     firmware: NotRequired[LinkFirmware]
     message: str
     state: Literal['disconnected', 'connecting', 'ready', 'fault']

@@ -4,7 +4,7 @@
 // ones may have been changed by someone else.
 #include <map>
 
-#include "device/device_core.hpp"
+#include "device/firmware_core.hpp"
 
 namespace armd::device {
 
@@ -26,7 +26,7 @@ std::map<std::string, std::string> parse_settings(const std::vector<std::string>
 
 }  // namespace
 
-asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
+asio::awaitable<Result<BannerLine>> FirmwareCore::await_banner() {
     const auto session = session_;
     if (!session || !session->banner) co_return make_error(errors::link_down, "no session");
     const auto waiter = session->banner;
@@ -46,7 +46,7 @@ asio::awaitable<Result<BannerLine>> DeviceCore::await_banner() {
 // sent now would be lost and time out, so first `?`, a real-time byte with nothing to wait for:
 // a running board answers with a status line, and is asked for its banner with `$I`; a board in
 // its bootloader sends its own banner when it starts.
-asio::awaitable<std::optional<Result<BannerLine>>> DeviceCore::ask_banner(
+asio::awaitable<std::optional<Result<BannerLine>>> FirmwareCore::ask_banner(
     std::shared_ptr<Session> session, std::shared_ptr<Pending<Result<BannerLine>>> waiter) {
     const auto reports = state_.counters.status_reports;
     write("\x18?", true);
@@ -59,14 +59,14 @@ asio::awaitable<std::optional<Result<BannerLine>>> DeviceCore::ask_banner(
     const auto running = session_ == session && !state_.banner && state_.counters.status_reports > reports;
     if (running) {
         session->banner_asked = true;
-        (void)co_await command("$I", true);
+        (void)co_await line("$I", true);
         session->banner_asked = false;
     }
     auto banner = co_await waiter->wait(Clock::now() + (running ? options_.banner_timeout : std::chrono::milliseconds::zero()));
     co_return banner;
 }
 
-asio::awaitable<Status> DeviceCore::handshake(bool expect_banner) {
+asio::awaitable<Status> FirmwareCore::handshake(bool expect_banner) {
     if (expect_banner) {
         auto banner = co_await await_banner();
         if (!banner) co_return banner.error();
@@ -89,29 +89,29 @@ asio::awaitable<Status> DeviceCore::handshake(bool expect_banner) {
 }
 
 // Saved settings live in EEPROM: write only what differs, to spare its write cycles.
-asio::awaitable<Status> DeviceCore::write_saved_settings(bool during_handshake) {
-    auto current = co_await command("$$", during_handshake);
+asio::awaitable<Status> FirmwareCore::write_saved_settings(bool during_handshake) {
+    auto current = co_await line("$$", during_handshake);
     if (!current) co_return current.error();
     const auto board = parse_settings(current->output);
     for (const auto& line : options_.settings.saved_lines()) {
         const auto eq = line.find('=');
         const auto it = board.find(line.substr(0, eq));
         if (it != board.end() && it->second == line.substr(eq + 1)) continue;
-        if (auto r = co_await command(line, during_handshake); !r) co_return r.error();
+        if (auto r = co_await this->line(line, during_handshake); !r) co_return r.error();
     }
     co_return Ok{};
 }
 
-asio::awaitable<Status> DeviceCore::save_settings() { co_return co_await write_saved_settings(false); }
+asio::awaitable<Status> FirmwareCore::save_settings() { co_return co_await write_saved_settings(false); }
 
-asio::awaitable<Status> DeviceCore::configure() {
+asio::awaitable<Status> FirmwareCore::configure() {
     const auto session = session_;
     if (!session) co_return make_error(errors::link_down, "no session");
     const auto banners = session->banners;
-    if (auto r = co_await command("$K=1", true); !r) co_return r.error();
+    if (auto r = co_await line("$K=1", true); !r) co_return r.error();
     if (auto saved = co_await write_saved_settings(true); !saved) co_return saved;
     for (const auto& line : {"$R=" + std::to_string(options_.settings.report_ms), std::string("$P=1")}) {
-        if (auto r = co_await command(line, true); !r) co_return r.error();
+        if (auto r = co_await this->line(line, true); !r) co_return r.error();
     }
     if (auto status = co_await query_status(); !status) co_return status.error();
     if (session_ != session) co_return make_error(errors::link_down, "link lost during the handshake");

@@ -3,34 +3,31 @@
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/detached.hpp>
 
-#include "device/device_core.hpp"
+#include "device/firmware_core.hpp"
 
 namespace armd::device {
 
 namespace asio = boost::asio;
 
-DeviceCore::DeviceCore(asio::any_io_executor executor, DeviceOptions options, arm::ArmConfig arm,
-                       sensor::SensorModel sensor)
-    : executor_(executor),
-      options_(std::move(options)),
-      arm_(std::move(arm)),
-      sensor_(std::move(sensor)),
+FirmwareCore::FirmwareCore(asio::any_io_executor executor, DeviceOptions options, arm::ArmConfig arm,
+                           sensor::SensorModel sensor, std::shared_ptr<StatePublisher> publisher)
+    : BoardCore(executor, std::move(options), std::move(arm), std::move(sensor), std::move(publisher)),
       backoff_timer_(executor),
       reply_timer_(executor) {
-    state_.ir = IrRing(options_.ir_capacity);
-    state_.reason = "not started";
+    state_.board = BoardKind::botboarduino;
+    state_.baud = kFirmwareBaud;
 }
 
-void DeviceCore::start() {
+void FirmwareCore::start() {
     if (running_) return;
     running_ = true;
     const auto generation = ++generation_;
-    asio::co_spawn(executor_, [self = shared_from_this(), generation] { return self->run(generation); }, asio::detached);
-    asio::co_spawn(executor_, [self = shared_from_this(), generation] { return self->monitor(generation); },
+    asio::co_spawn(executor_, [self = self(), generation] { return self->run(generation); }, asio::detached);
+    asio::co_spawn(executor_, [self = self(), generation] { return self->monitor(generation); },
                    asio::detached);
 }
 
-void DeviceCore::stop() {
+void FirmwareCore::stop() {
     if (!running_) return;
     running_ = false;
     backoff_timer_.cancel();
@@ -38,23 +35,17 @@ void DeviceCore::stop() {
     else set_link(LinkState::disconnected, "stopped");
 }
 
-void DeviceCore::connect(std::string url) {
-    stop();
-    options_.url = std::move(url);
-    start();
-}
-
-asio::awaitable<void> DeviceCore::sleep_for(std::chrono::milliseconds delay) {
+asio::awaitable<void> FirmwareCore::sleep_for(std::chrono::milliseconds delay) {
     backoff_timer_.expires_after(delay);
     boost::system::error_code ec;
     co_await backoff_timer_.async_wait(asio::redirect_error(asio::use_awaitable, ec));
 }
 
-asio::awaitable<void> DeviceCore::run(std::uint64_t generation) {
+asio::awaitable<void> FirmwareCore::run(std::uint64_t generation) {
     auto backoff = options_.reconnect_initial;
     while (current(generation)) {
-        set_link(LinkState::connecting, "opening " + options_.url);
-        auto stream = co_await open_transport(options_.url);
+        set_link(LinkState::connecting, "opening " + url_.transport);
+        auto stream = co_await open_transport(url_.transport, kFirmwareBaud);
         if (!current(generation)) break;
         if (stream.ok()) {
             const bool reached_ready = co_await run_session(std::move(stream.value()));
@@ -69,7 +60,7 @@ asio::awaitable<void> DeviceCore::run(std::uint64_t generation) {
     }
 }
 
-asio::awaitable<bool> DeviceCore::run_session(std::unique_ptr<ByteStream> stream) {
+asio::awaitable<bool> FirmwareCore::run_session(std::unique_ptr<ByteStream> stream) {
     open_session(std::move(stream));
     const auto session = session_;
     auto result = co_await handshake(true);
@@ -95,7 +86,7 @@ asio::awaitable<bool> DeviceCore::run_session(std::unique_ptr<ByteStream> stream
 
 // The heartbeat and the silence check: a board that says nothing for silence_timeout is gone,
 // whatever the OS says about the port.
-asio::awaitable<void> DeviceCore::monitor(std::uint64_t generation) {
+asio::awaitable<void> FirmwareCore::monitor(std::uint64_t generation) {
     asio::steady_timer tick(executor_);
     const auto period = std::min<std::chrono::milliseconds>(options_.heartbeat_interval, 50ms);
     while (current(generation)) {
@@ -115,7 +106,7 @@ asio::awaitable<void> DeviceCore::monitor(std::uint64_t generation) {
     }
 }
 
-void DeviceCore::open_session(std::unique_ptr<ByteStream> stream) {
+void FirmwareCore::open_session(std::unique_ptr<ByteStream> stream) {
     session_ = std::make_shared<Session>();
     session_->stream = std::move(stream);
     session_->last_line = session_->last_heartbeat = Clock::now();
@@ -125,7 +116,7 @@ void DeviceCore::open_session(std::unique_ptr<ByteStream> stream) {
     start_read(session_);
 }
 
-void DeviceCore::link_lost(const std::string& reason) {
+void FirmwareCore::link_lost(const std::string& reason) {
     if (!session_) return;
     const auto session = std::exchange(session_, nullptr);
     session->stream->close();
@@ -136,13 +127,6 @@ void DeviceCore::link_lost(const std::string& reason) {
     if (session->interrupt) session->interrupt->complete(Interrupt::lost);
     state_.moving = {};
     set_link(LinkState::disconnected, reason);
-}
-
-void DeviceCore::set_link(LinkState link, std::string reason) {
-    if (state_.link == link && state_.reason == reason) return;
-    state_.link = link;
-    state_.reason = std::move(reason);
-    changed(EventKind::link, std::string(to_string(link)));
 }
 
 }  // namespace armd::device

@@ -1,20 +1,20 @@
 // Bytes in and out of the session, and what each checked line does to the state.
 #include <algorithm>
 
-#include "device/device_core.hpp"
+#include "device/firmware_core.hpp"
 
 namespace armd::device {
 
 namespace asio = boost::asio;
 
-void DeviceCore::start_read(const std::shared_ptr<Session>& session) {
+void FirmwareCore::start_read(const std::shared_ptr<Session>& session) {
     session->stream->async_read_some(asio::buffer(session->read_buffer),
-                                     [self = shared_from_this(), session](auto ec, std::size_t n) {
+                                     [self = self(), session](auto ec, std::size_t n) {
                                          self->on_read(session, ec, n);
                                      });
 }
 
-void DeviceCore::on_read(const std::shared_ptr<Session>& session, boost::system::error_code ec, std::size_t n) {
+void FirmwareCore::on_read(const std::shared_ptr<Session>& session, boost::system::error_code ec, std::size_t n) {
     if (session != session_) return;
     if (ec) {
         link_lost(ec == asio::error::eof ? "the board closed the link" : "read failed: " + ec.message());
@@ -28,7 +28,7 @@ void DeviceCore::on_read(const std::shared_ptr<Session>& session, boost::system:
     start_read(session);
 }
 
-void DeviceCore::write(std::string bytes, bool urgent) {
+void FirmwareCore::write(std::string bytes, bool urgent) {
     if (!session_) return;
     auto& writes = session_->writes;
     state_.counters.bytes_sent += bytes.size();
@@ -38,10 +38,10 @@ void DeviceCore::write(std::string bytes, bool urgent) {
     pump_writes(session_);
 }
 
-void DeviceCore::pump_writes(const std::shared_ptr<Session>& session) {
+void FirmwareCore::pump_writes(const std::shared_ptr<Session>& session) {
     if (session->writing || session->writes.empty()) return;
     session->writing = true;
-    session->stream->async_write(asio::buffer(session->writes.front()), [self = shared_from_this(), session](auto ec) {
+    session->stream->async_write(asio::buffer(session->writes.front()), [self = self(), session](auto ec) {
         session->writing = false;
         // Real-time bytes go alone; a line ends with its terminator.
         if (!ec && session->writes.front().ends_with('\n')) self->last_line_written_ = Clock::now();
@@ -64,7 +64,7 @@ std::optional<std::string_view> checked_body_or_banner(std::string_view line) {
 
 }  // namespace
 
-void DeviceCore::handle_line(const std::string& line) {
+void FirmwareCore::handle_line(const std::string& line) {
     const auto body = checked_body_or_banner(line);
     if (!body) {
         ++state_.counters.bad_crc;
@@ -85,7 +85,7 @@ void DeviceCore::handle_line(const std::string& line) {
         parse_device_line(*body));
 }
 
-void DeviceCore::on_reply(const ReplyLine& reply) {
+void FirmwareCore::on_reply(const ReplyLine& reply) {
     // A reply for an earlier, timed-out command is late, not ours. A reply without a number
     // (the board could not read the line's) belongs to the one line in flight.
     if (!in_flight_ || (reply.seq && *reply.seq != in_flight_->seq)) return;
@@ -100,7 +100,7 @@ void DeviceCore::on_reply(const ReplyLine& reply) {
     changed(EventKind::counters, "firmware_error");
 }
 
-void DeviceCore::on_banner(const BannerLine& banner) {
+void FirmwareCore::on_banner(const BannerLine& banner) {
     state_.banner = banner;
     // Answers to the handshake's $I (a resend's too) come from a board that kept running.
     if (!session_->banner_asked) {
@@ -123,7 +123,7 @@ void DeviceCore::on_banner(const BannerLine& banner) {
     if (session_->interrupt) session_->interrupt->complete(Interrupt::board_reset);
 }
 
-void DeviceCore::on_status(const StatusLine& status) {
+void FirmwareCore::on_status(const StatusLine& status) {
     state_.firmware = status.state;
     state_.pulses_us = status.pulses_us;
     state_.moving = status.moving;
@@ -133,37 +133,18 @@ void DeviceCore::on_status(const StatusLine& status) {
     changed(EventKind::status);
 }
 
-void DeviceCore::on_ir(const IrLine& ir) {
+void FirmwareCore::on_ir(const IrLine& ir) {
     const double volts = sensor_.adc.to_volts(ir.raw);
-    state_.ir.push({Clock::now(), ir.time_ms, ir.raw, volts, sensor_.curve.distance_at(volts)});
+    const double step = sensor_.adc.to_volts(1) - sensor_.adc.to_volts(0);
+    state_.ir.push({Clock::now(), ir.time_ms, ir.raw, volts, step, sensor_.curve.distance_at(volts)});
     ++state_.counters.ir_samples;
     changed(EventKind::ir_sample);
 }
 
-void DeviceCore::on_alarm(const AlarmLine& alarm) {
+void FirmwareCore::on_alarm(const AlarmLine& alarm) {
     state_.firmware = alarm.code == FW_ALARM_ESTOP ? FirmwareState::estop : FirmwareState::alarm;
     state_.last_alarm = alarm;
     changed(EventKind::alarm, "ALARM:" + std::to_string(alarm.code) + " " + alarm.text);
-}
-
-void DeviceCore::set_arm(arm::ArmConfig arm) {
-    options_.settings.limits = board_settings_from_arm(arm).limits;
-    arm_ = std::move(arm);
-    update_joint_angles();
-    changed(EventKind::status);
-}
-
-void DeviceCore::update_joint_angles() {
-    const auto pulse = [&](int ch) { return state_.pulses_us[static_cast<std::size_t>(ch)]; };
-    for (std::size_t i = 0; i < arm_.joints.size(); ++i) {
-        const auto& joint = arm_.joints[i];
-        const auto us = pulse(joint.channel);
-        auto angle = us == 0 ? Result<double>(make_error("limp", "")) : arm::angle_for_pulse(joint.calibration, us);
-        state_.joint_rad[i] = angle.ok() ? std::optional<double>(angle.value()) : std::nullopt;
-    }
-    const auto us = pulse(arm_.gripper.channel);
-    auto width = us == 0 ? Result<double>(make_error("limp", "")) : arm::width_for_pulse(arm_.gripper.calibration, us);
-    state_.gripper_width_m = width.ok() ? std::optional<double>(width.value()) : std::nullopt;
 }
 
 }  // namespace armd::device

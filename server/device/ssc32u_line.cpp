@@ -1,0 +1,116 @@
+// The SSC-32U's line: bytes in and out, and exchanges that own it one at a time. The board's
+// replies carry no framing (QP answers bare bytes), so a reply is told only by what was asked
+// last: bytes that arrive while nothing is asked are stale or noise, and dropped.
+#include <algorithm>
+#include <cmath>
+
+#include "device/ssc32u_core.hpp"
+
+namespace armd::device {
+
+namespace asio = boost::asio;
+
+asio::awaitable<void> Ssc32uCore::take_line(bool urgent) {
+    if (!line_busy_) {
+        line_busy_ = true;
+        co_return;
+    }
+    auto turn = std::make_shared<Pending<Ok>>(executor_);
+    // The emergency stop goes ahead of every exchange still waiting, behind the one under way.
+    if (urgent) line_waiters_.push_front(turn);
+    else line_waiters_.push_back(turn);
+    (void)co_await turn->wait(Clock::time_point::max());
+}
+
+void Ssc32uCore::release_line() {
+    if (line_waiters_.empty()) {
+        line_busy_ = false;
+        return;
+    }
+    auto next = std::move(line_waiters_.front());
+    line_waiters_.pop_front();
+    next->complete(Ok{});
+}
+
+void Ssc32uCore::start_read(const std::shared_ptr<Session>& session) {
+    session->stream->async_read_some(
+        asio::buffer(session->read_buffer), [self = self(), session](boost::system::error_code ec, std::size_t n) {
+            if (session != self->session_) return;
+            if (ec) {
+                self->link_lost(ec == asio::error::eof ? "the board closed the link" : "read failed: " + ec.message());
+                return;
+            }
+            self->state_.counters.bytes_received += n;
+            if (session->reply) {
+                session->inbox.append(session->read_buffer.data(), n);
+                const bool complete = session->reply_line ? session->inbox.find('\r') != std::string::npos
+                                                          : session->inbox.size() >= session->reply_bytes;
+                if (complete) session->reply->complete(Ok{});
+            }
+            self->start_read(session);
+        });
+}
+
+void Ssc32uCore::write(std::string bytes) {
+    if (!session_) return;
+    state_.counters.bytes_sent += bytes.size();
+    session_->writes.push_back(std::move(bytes));
+    pump_writes(session_);
+}
+
+void Ssc32uCore::pump_writes(const std::shared_ptr<Session>& session) {
+    if (session->writing || session->writes.empty()) return;
+    session->writing = true;
+    session->stream->async_write(asio::buffer(session->writes.front()), [self = self(), session](auto ec) {
+        session->writing = false;
+        if (!ec && session->writes.front().ends_with('\r')) self->last_line_written_ = Clock::now();
+        session->writes.pop_front();
+        if (session != self->session_) return;
+        if (ec) self->link_lost("write failed: " + ec.message());
+        else self->pump_writes(session);
+    });
+}
+
+std::chrono::milliseconds Ssc32uCore::wall(std::chrono::milliseconds board) const {
+    const double factor = std::max(1.0, options_.board_time_factor);
+    return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(static_cast<double>(board.count()) / factor)));
+}
+
+// The bytes' time on the wire both ways at the session's baud (10 bits a byte), the board's reply
+// delay (at most 5 ms, its user guide), and room for a busy host. Short, because a reply lost on
+// the line holds the poll for all of it: a late reply is told from its successor's only by being
+// stale, which the read-back's two-in-a-row and the samples' outlier test absorb.
+std::chrono::milliseconds Ssc32uCore::exchange_timeout(std::size_t out, std::size_t in) const {
+    constexpr std::chrono::milliseconds kHostRoom{40};
+    const auto baud = session_ && session_->baud ? session_->baud : kSsc32uBauds.front();
+    const auto wire = std::chrono::milliseconds((out + in) * 10 * 1000 / baud + 5);
+    return wall(wire) + std::min(kHostRoom, options_.command_timeout);
+}
+
+asio::awaitable<Result<std::string>> Ssc32uCore::exchange(std::string line, std::size_t bytes) {
+    const auto keep = self();
+    const auto session = session_;
+    if (!session) co_return make_error(errors::link_down, "not connected");
+    // Whatever is still queued ahead (a group line) is on the wire before this query is.
+    std::size_t ahead = 0;
+    for (const auto& queued : session->writes) ahead += queued.size();
+    const auto timeout = exchange_timeout(ahead + line.size(), bytes ? bytes : 16);
+    session->inbox.clear();
+    session->reply = std::make_shared<Pending<Ok>>(executor_);
+    session->reply_bytes = bytes;
+    session->reply_line = bytes == 0;
+    const auto waiter = session->reply;
+    write(std::move(line));
+    const auto got = co_await waiter->wait(Clock::now() + timeout);
+    if (session != session_) co_return make_error(errors::link_down, "link lost during an exchange");
+    session->reply.reset();
+    if (!got) {
+        ++state_.counters.timeouts;
+        co_return make_error(errors::timeout, "no reply within " + std::to_string(timeout.count()) + " ms");
+    }
+    session->last_reply = Clock::now();
+    if (bytes == 0) co_return session->inbox.substr(0, session->inbox.find('\r'));
+    co_return session->inbox.substr(0, bytes);
+}
+
+}  // namespace armd::device

@@ -1,0 +1,273 @@
+// Groups on an SSC-32U, and what stands in for the checksum the line lacks: every channel's pulse
+// is read back and compared with where its group should have it by then. A group damaged on the
+// way (a digit changed, a channel number changed, a line run into the next) shows as a pulse off
+// its course within two polls, and is sent again from where the channel is; a group that went
+// right is done only once every pulse reads back at its target.
+#include <algorithm>
+#include <cmath>
+
+#include "device/move_command.hpp"
+#include "device/ssc32u_core.hpp"
+
+namespace armd::device {
+
+namespace asio = boost::asio;
+
+namespace {
+
+// As the firmware core's resends: a channel that still reads wrong after this many corrections
+// is not noise, and the arm is held (docs/device.md).
+constexpr int kMaxCorrections = 6;
+
+// Read-backs in a row that must disagree before a correction: one reply byte damaged on the way
+// back is no reason to move.
+constexpr int kSuspectReads = 2;
+
+// Room around a read-back: QP's 10 µs steps, and the board's pulse generator, which follows a
+// group in 20 ms servo frames, so its pulse lags the straight line by up to a frame.
+constexpr int kQuantumUs = 10;
+constexpr std::chrono::milliseconds kFrameLag{25};
+
+// Where a channel put off course is taken back at, when its group has no time left: about 90°
+// a second, within every AL5D servo's rating (docs/device.md).
+constexpr int kCorrectionSpeedUsPerS = 1000;
+
+}  // namespace
+
+asio::awaitable<Status> Ssc32uCore::save_settings() {
+    co_return make_error(errors::unsupported,
+                         "the SSC-32U keeps no settings of armd's: armd enforces the limits and the current "
+                         "budget itself, from the calibration in effect");
+}
+
+asio::awaitable<CommandResult> Ssc32uCore::command(std::string) {
+    co_return make_error(errors::unsupported, "the SSC-32U does not speak armd's firmware protocol");
+}
+
+Status Ssc32uCore::check_budget(const std::vector<arm::ServoTarget>& group) const {
+    int total = 0;
+    for (int ch = 0; ch < channel_count; ++ch) {
+        const auto& plan = plans_[static_cast<std::size_t>(ch)];
+        const auto in_group = std::ranges::find(group, ch, &arm::ServoTarget::channel);
+        const bool moving = in_group == group.end()
+                                ? plan.active && plan.to_us != 0
+                                : in_group->pulse_us != 0 && in_group->pulse_us != state_.pulses_us[static_cast<std::size_t>(ch)];
+        if (moving) total += options_.settings.current_ma[static_cast<std::size_t>(ch)];
+    }
+    if (total <= options_.settings.budget_ma) return Ok{};
+    return errors::firmware_error(FW_ERR_BUDGET, "the group would draw " + std::to_string(total) + " mA of a " +
+                                                     std::to_string(options_.settings.budget_ma) + " mA budget");
+}
+
+asio::awaitable<CommandResult> Ssc32uCore::move(std::vector<arm::ServoTarget> group, std::chrono::milliseconds duration) {
+    const auto keep = self();
+    if (auto checked = check_group(group); !checked) co_return checked.error();
+    if (state_.link != LinkState::ready) co_return make_error(errors::link_down, "not ready: " + std::string(to_string(state_.link)));
+    if (state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm)
+        co_return errors::firmware_error(FW_ERR_LOCKED, "stopped (" + std::string(to_string(state_.firmware)) +
+                                                            "): clear it before moving");
+    if (auto budget = check_budget(group); !budget) co_return budget.error();
+    co_return co_await send_group(group, duration);
+}
+
+asio::awaitable<CommandResult> Ssc32uCore::limp(int channel) {
+    const auto keep = self();
+    if (state_.link != LinkState::ready) co_return make_error(errors::link_down, "not ready: " + std::string(to_string(state_.link)));
+    const std::vector<arm::ServoTarget> off{arm::ServoTarget{channel, 0, 0}};
+    co_return co_await send_group(off, std::chrono::milliseconds{0});
+}
+
+// The group's length as the board will run it: the longest of T and each channel's distance
+// over its S (a channel that was off jumps).
+asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::ServoTarget>& group,
+                                                      std::chrono::milliseconds duration) {
+    co_await take_line(false);
+    LineTurn turn(*this);
+    if (!session_) co_return make_error(errors::link_down, "link lost");
+    // An emergency stop that overtook this group while it waited for the line.
+    if (state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm)
+        co_return errors::firmware_error(FW_ERR_LOCKED, "stopped while the group waited for the line");
+    const auto now = Clock::now();
+    auto length = duration;
+    for (const auto& t : group) {
+        const auto from = expected_us(plans_[static_cast<std::size_t>(t.channel)], now);
+        if (t.speed_us_per_s > 0 && from != 0 && t.pulse_us != 0)
+            length = std::max(length, std::chrono::milliseconds(
+                                          (std::abs(t.pulse_us - from) * 1000 + t.speed_us_per_s - 1) / t.speed_us_per_s));
+    }
+    for (const auto& t : group) {
+        auto& plan = plans_[static_cast<std::size_t>(t.channel)];
+        const auto from = expected_us(plan, now);
+        plan = ChannelPlan{from, static_cast<std::uint16_t>(t.pulse_us), now, from == 0 ? std::chrono::milliseconds{} : length,
+                           true, 0, 0};
+        state_.moving[static_cast<std::size_t>(t.channel)] = true;
+    }
+    write(move_command(group, duration) + "\r");
+    changed(EventKind::status, "group sent");
+    co_return CommandReply{};
+}
+
+std::uint16_t Ssc32uCore::expected_us(const ChannelPlan& plan, Clock::time_point at) const {
+    if (plan.duration.count() <= 0 || plan.from_us == 0 || plan.to_us == 0) return plan.to_us;
+    const double board_ms = std::chrono::duration<double, std::milli>(at - plan.sent).count() *
+                            std::max(1.0, options_.board_time_factor);
+    const double f = std::clamp(board_ms / static_cast<double>(plan.duration.count()), 0.0, 1.0);
+    return static_cast<std::uint16_t>(std::lround(plan.from_us + (plan.to_us - plan.from_us) * f));
+}
+
+// The board sampled the pulse somewhere between the query and its answer; the plan allows a
+// range over that span, widened by a frame's lag and QP's step.
+bool Ssc32uCore::agrees(const ChannelPlan& plan, std::uint8_t read, Clock::time_point asked,
+                        Clock::time_point answered) const {
+    const auto lag = wall(kFrameLag);
+    const int a = expected_us(plan, asked - lag);
+    const int b = expected_us(plan, answered + lag);
+    const int value = read * kQuantumUs;  // the pulse is in value .. value + 9
+    return value + kQuantumUs >= std::min(a, b) - kQuantumUs && value <= std::max(a, b) + kQuantumUs;
+}
+
+void Ssc32uCore::check_readback(const std::array<std::uint8_t, channel_count>& read, bool done,
+                                Clock::time_point asked, Clock::time_point answered) {
+    for (int ch = 0; ch < channel_count; ++ch) {
+        auto& plan = plans_[static_cast<std::size_t>(ch)];
+        const auto r = read[static_cast<std::size_t>(ch)];
+        const bool at_target = std::abs(r * kQuantumUs - plan.to_us) < kQuantumUs;
+        const bool on_course = agrees(plan, r, asked, answered);
+        if (plan.active && at_target && (done || expected_us(plan, asked) == plan.to_us)) {
+            plan.active = false;
+            plan.suspect = 0;
+        } else if (on_course) {
+            plan.suspect = 0;
+        } else if (++plan.suspect >= kSuspectReads) {
+            to_correct_.push_back(ch);
+        }
+        state_.moving[static_cast<std::size_t>(ch)] = plan.active;
+        state_.pulses_us[static_cast<std::size_t>(ch)] =
+            plan.active ? static_cast<std::uint16_t>(r * kQuantumUs) : plan.to_us;
+    }
+}
+
+// Each channel off course goes again to its target from where it reads now, in the time its group
+// has left (or at the correction speed), all in one group.
+asio::awaitable<void> Ssc32uCore::correct(std::vector<int> channels) {
+    co_await take_line(false);
+    LineTurn turn(*this);
+    if (!session_ || state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm) co_return;
+    const auto now = Clock::now();
+    std::vector<arm::ServoTarget> group;
+    std::chrono::milliseconds length{0};
+    for (const int ch : channels) {
+        auto& plan = plans_[static_cast<std::size_t>(ch)];
+        if (++plan.resends > kMaxCorrections) {
+            state_.firmware = FirmwareState::alarm;
+            state_.last_alarm = AlarmLine{0, "channel " + std::to_string(ch) + ": pulse read back other than sent, " +
+                                                 std::to_string(kMaxCorrections) + " corrections running"};
+            changed(EventKind::alarm, state_.last_alarm->text);
+            co_return;
+        }
+        ++state_.counters.resends;
+        const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>((now - plan.sent) *
+                                                                                   std::max(1.0, options_.board_time_factor));
+        const auto from = state_.pulses_us[static_cast<std::size_t>(ch)];
+        const auto by_speed = std::chrono::milliseconds(std::abs(plan.to_us - from) * 1000 / kCorrectionSpeedUsPerS);
+        length = std::max({length, plan.duration - elapsed, plan.to_us == 0 || from == 0 ? length : by_speed});
+        group.push_back({ch, plan.to_us, 0});
+    }
+    for (const auto& t : group) {
+        auto& plan = plans_[static_cast<std::size_t>(t.channel)];
+        const auto resends = plan.resends;
+        plan = ChannelPlan{state_.pulses_us[static_cast<std::size_t>(t.channel)], plan.to_us, now, length, true, 0, resends};
+    }
+    write(move_command(group, length) + "\r");
+    changed(EventKind::counters, "resend");
+}
+
+asio::awaitable<Result<std::array<std::uint8_t, channel_count>>> Ssc32uCore::read_pulses() {
+    auto reply = co_await exchange("QP0QP1QP2QP3QP4QP5\r", channel_count);
+    if (!reply) co_return reply.error();
+    std::array<std::uint8_t, channel_count> read{};
+    for (std::size_t i = 0; i < read.size(); ++i) read[i] = static_cast<std::uint8_t>(reply.value()[i]);
+    co_return read;
+}
+
+// Every channel that has a pulse is sent, at once, to where it reads: the group under way ends
+// there. Two read-backs that agree, so that a damaged reply is not where the arm is sent.
+asio::awaitable<Status> Ssc32uCore::hold_where_read() {
+    std::array<std::uint8_t, channel_count> read{};
+    for (int attempt = 0;; ++attempt) {
+        auto first = co_await read_pulses();
+        if (!first) co_return first.error();
+        auto second = co_await read_pulses();
+        if (!second) co_return second.error();
+        read = second.value();
+        if (first.value() == second.value()) break;
+        if (attempt >= kMaxCorrections) co_return make_error(errors::readback_mismatch, "pulses would not read back still");
+    }
+    std::vector<arm::ServoTarget> group;
+    const auto now = Clock::now();
+    for (int ch = 0; ch < channel_count; ++ch) {
+        const auto us = static_cast<std::uint16_t>(read[static_cast<std::size_t>(ch)] * kQuantumUs);
+        plans_[static_cast<std::size_t>(ch)] = ChannelPlan{us, us, now, {}, us != 0, 0, 0};
+        state_.pulses_us[static_cast<std::size_t>(ch)] = us;
+        state_.moving[static_cast<std::size_t>(ch)] = us != 0;
+        if (us != 0) group.push_back({ch, us, 0});
+    }
+    if (!group.empty()) write(move_command(group, {}) + "\r");
+    update_joint_angles();
+    co_return Ok{};
+}
+
+asio::awaitable<CommandResult> Ssc32uCore::hold() {
+    const auto keep = self();
+    if (!session_) co_return make_error(errors::link_down, "not connected");
+    co_await take_line(false);
+    LineTurn turn(*this);
+    if (auto held = co_await hold_where_read(); !held) co_return held.error();
+    changed(EventKind::status, "hold");
+    co_return CommandReply{};
+}
+
+asio::awaitable<CommandResult> Ssc32uCore::clear_alarm() {
+    if (state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm) {
+        state_.firmware = FirmwareState::idle;
+        for (auto& plan : plans_) plan.resends = 0;
+        changed(EventKind::alarm, "cleared");
+    }
+    co_return CommandReply{};
+}
+
+// STOP on every channel at once, ahead of every waiting exchange (ESC first drops whatever part
+// of a line the board holds), then held where the pulses read back, which also stops a channel
+// whose STOP the line damaged. Moves are refused until clear_alarm().
+asio::awaitable<Status> Ssc32uCore::emergency_stop() {
+    const auto keep = self();
+    if (!session_) co_return make_error(errors::link_down, "not connected");
+    state_.firmware = FirmwareState::estop;
+    state_.last_alarm = AlarmLine{FW_ALARM_ESTOP, "emergency stop"};
+    co_await take_line(true);
+    LineTurn turn(*this);
+    std::string stops = "\x1b";
+    for (int ch = 0; ch < channel_count; ++ch) stops += "STOP " + std::to_string(ch) + "\r";
+    write(std::move(stops));
+    auto held = co_await hold_where_read();
+    changed(EventKind::alarm, "ALARM:" + std::to_string(FW_ALARM_ESTOP) + " emergency stop");
+    co_return held;
+}
+
+asio::awaitable<Result<StatusLine>> Ssc32uCore::query_status() {
+    const auto keep = self();
+    if (!session_) co_return make_error(errors::link_down, "not connected");
+    if (auto polled = co_await poll_status(); !polled) co_return polled.error();
+    StatusLine status;
+    status.state = state_.firmware;
+    status.pulses_us = state_.pulses_us;
+    status.moving = state_.moving;
+    status.now_ms = state_.board_time_ms;
+    if (const auto last = state_.ir.latest(1); !last.empty()) {
+        status.ir_raw = last.front().raw;
+        status.ir_time_ms = last.front().board_time_ms;
+    }
+    co_return status;
+}
+
+}  // namespace armd::device
