@@ -86,13 +86,15 @@ private:
     boost::asio::awaitable<Status> poll_status();
     bool current(std::uint64_t generation) const { return running_ && generation == generation_; }
     void link_lost(const std::string& reason);
-    void board_reset_seen();
+    bool reads_as_reset(const std::array<std::uint8_t, channel_count>& read) const;
+    void board_reset_seen(const std::array<std::uint8_t, channel_count>& read);
     std::uint32_t board_time_ms() const;
 
     // Motion (ssc32u_motion.cpp): groups, their read-back, the stops.
     Status check_budget(const std::vector<arm::ServoTarget>& group) const;
     boost::asio::awaitable<CommandResult> send_group(const std::vector<arm::ServoTarget>& group,
                                                      std::chrono::milliseconds duration);
+    boost::asio::awaitable<Status> check_not_reset(const std::vector<arm::ServoTarget>& group);
     std::uint16_t expected_us(const ChannelPlan& plan, Clock::time_point at) const;
     bool agrees(const ChannelPlan& plan, std::uint8_t read, Clock::time_point asked, Clock::time_point answered) const;
     void check_readback(const std::array<std::uint8_t, channel_count>& read, bool done, Clock::time_point asked,
@@ -109,7 +111,7 @@ private:
     bool line_busy_ = false;
     std::deque<std::shared_ptr<Pending<Ok>>> line_waiters_;
     std::array<ChannelPlan, channel_count> plans_{};
-    int zero_polls_ = 0;  // polls in a row that read every pulse as zero while armd had pulses on
+    int zero_polls_ = 0;  // polls in a row that read as a reset (reads_as_reset)
     int discard_ir_reads_ = 0;                     // first reads of an input after it switched to analog
     std::vector<int> to_correct_;
 };

@@ -77,14 +77,17 @@ std::chrono::milliseconds Ssc32uCore::wall(std::chrono::milliseconds board) cons
 }
 
 // The bytes' time on the wire both ways at the session's baud (10 bits a byte), the board's reply
-// delay (at most 5 ms, its user guide), and room for a busy host. Short, because a reply lost on
-// the line holds the poll for all of it: a late reply is told from its successor's only by being
-// stale, which the read-back's two-in-a-row and the samples' outlier test absorb.
+// delay (at most 5 ms, its user guide), and room for a busy host. Short, because a query the line
+// damaged (the board ignores it and answers nothing) holds the poll for all of it: a late reply is
+// told from its successor's only by being stale, which the read-back's two-in-a-row and the
+// samples' outlier test absorb. A simulated board's faster clock shrinks the host's room too,
+// down to a floor a loaded test machine still meets.
 std::chrono::milliseconds Ssc32uCore::exchange_timeout(std::size_t out, std::size_t in) const {
     constexpr std::chrono::milliseconds kHostRoom{40};
+    constexpr std::chrono::milliseconds kHostRoomFloor{30};
     const auto baud = session_ && session_->baud ? session_->baud : kSsc32uBauds.front();
     const auto wire = std::chrono::milliseconds((out + in) * 10 * 1000 / baud + 5);
-    return wall(wire) + std::min(kHostRoom, options_.command_timeout);
+    return wall(wire) + std::min(std::max(wall(kHostRoom), kHostRoomFloor), options_.command_timeout);
 }
 
 asio::awaitable<Result<std::string>> Ssc32uCore::exchange(std::string line, std::size_t bytes) {

@@ -204,12 +204,10 @@ asio::awaitable<Status> Ssc32uCore::poll_status() {
         done = q.value() == ".";
         read = pulses.value();
     }
-    const bool any_on = std::ranges::any_of(plans_, [](const ChannelPlan& p) { return p.to_us != 0; });
-    const bool all_zero = std::ranges::all_of(read, [](auto r) { return r == 0; });
-    zero_polls_ = any_on && all_zero ? zero_polls_ + 1 : 0;
+    zero_polls_ = reads_as_reset(read) ? zero_polls_ + 1 : 0;
     // Two polls in a row, so that one reply damaged on the line is not a reset; the first is
     // left out of the state until the second tells which it was.
-    if (zero_polls_ >= 2) board_reset_seen();
+    if (zero_polls_ >= 2) board_reset_seen(read);
     if (zero_polls_ > 0) co_return Ok{};
     check_readback(read, done, asked, answered);
     state_.board_time_ms = board_time_ms();
@@ -220,14 +218,33 @@ asio::awaitable<Status> Ssc32uCore::poll_status() {
     co_return Ok{};
 }
 
+// Channels that were on before their latest group reading zero: nothing armd sends turns two off
+// at once behind its back, but a reset turns every one off. (A group sent since goes on
+// regardless, from off at once, so the others tell.)
+bool Ssc32uCore::reads_as_reset(const std::array<std::uint8_t, channel_count>& read) const {
+    int on = 0, zero = 0;
+    for (std::size_t ch = 0; ch < plans_.size(); ++ch) {
+        const auto& plan = plans_[ch];
+        if (plan.to_us == 0 || (plan.active && plan.from_us == 0)) continue;
+        ++on;
+        if (read[ch] == 0) ++zero;
+    }
+    return on > 0 && zero >= std::min(on, 2);
+}
+
 // A power dip on the board's logic supply: it starts again with every pulse off and every input
 // digital, and says nothing. Whatever was moving stopped; the session goes on, as after the
-// firmware's banner, with nothing moved until a caller says so.
-void Ssc32uCore::board_reset_seen() {
+// firmware's banner, with nothing moved until a caller says so. A group sent between the reset
+// and this poll has put its channels on where it sent them: what reads now is what the board holds.
+void Ssc32uCore::board_reset_seen(const std::array<std::uint8_t, channel_count>& read) {
     zero_polls_ = 0;
     ++state_.counters.resets;
-    for (auto& plan : plans_) plan = ChannelPlan{};
-    state_.pulses_us = {};
+    const auto now = Clock::now();
+    for (std::size_t ch = 0; ch < plans_.size(); ++ch) {
+        const auto us = static_cast<std::uint16_t>(read[ch] * 10);
+        plans_[ch] = ChannelPlan{us, us, now, {}, false, 0, 0};
+        state_.pulses_us[ch] = us;
+    }
     state_.moving = {};
     discard_ir_reads_ = 1;
     update_joint_angles();

@@ -87,6 +87,7 @@ asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::Ser
     // An emergency stop that overtook this group while it waited for the line.
     if (state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm)
         co_return errors::firmware_error(FW_ERR_LOCKED, "stopped while the group waited for the line");
+    if (auto live = co_await check_not_reset(group); !live) co_return live.error();
     const auto now = Clock::now();
     auto length = duration;
     for (const auto& t : group) {
@@ -105,6 +106,23 @@ asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::Ser
     write(move_command(group, duration) + "\r");
     changed(EventKind::status, "group sent");
     co_return CommandReply{};
+}
+
+// A board that restarted since the last poll would take this group as servos switched on, each
+// jumping at full speed from wherever it sagged to its target. So before a group one channel that
+// should be on is read (5 bytes, 5 ms at 9600 baud); only if it reads zero are all six read, and
+// a reset there refuses the group.
+asio::awaitable<Status> Ssc32uCore::check_not_reset(const std::vector<arm::ServoTarget>& group) {
+    const auto on = std::ranges::find_if(group, [&](const arm::ServoTarget& t) {
+        return plans_[static_cast<std::size_t>(t.channel)].to_us != 0;
+    });
+    if (on == group.end()) co_return Ok{};
+    auto one = co_await exchange("QP" + std::to_string(on->channel) + "\r", 1);
+    if (!one || one.value()[0] != 0) co_return Ok{};
+    auto all = co_await read_pulses();
+    if (!all || !reads_as_reset(all.value())) co_return Ok{};
+    board_reset_seen(all.value());
+    co_return make_error(errors::board_reset, "the SSC-32U restarted: every pulse read back as zero");
 }
 
 std::uint16_t Ssc32uCore::expected_us(const ChannelPlan& plan, Clock::time_point at) const {

@@ -77,8 +77,12 @@ TEST(JobControl, AbortHoldsTheArmAtOnceAndRecordsNothingUnfinished) {
         kDeadline);
 }
 
-TEST(JobControl, EmergencyStopStopsTheBoardAndAbortsTheJob) {
-    Stack stack("default.json");
+// On armd's firmware (its real-time `!`) and on a stock SSC-32U (STOP on every channel, then a
+// hold where the pulses read back) alike.
+class EmergencyStop : public ::testing::TestWithParam<device::BoardKind> {};
+
+TEST_P(EmergencyStop, StopsTheBoardAndAbortsTheJob) {
+    Stack stack(testing::StackOptions{"default.json", 20.0, {}, GetParam()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -92,9 +96,17 @@ TEST(JobControl, EmergencyStopStopsTheBoardAndAbortsTheJob) {
             EXPECT_EQ(stack.device().state().firmware, device::FirmwareState::estop);
             EXPECT_EQ(stack.service().start_job({SortMode::bucket, 1, std::nullopt}).error().code, "stopped")
                 << "a job cannot start on a stopped board";
+            const auto first = co_await stack.device().query_status();
+            const auto second = co_await stack.device().query_status();
+            CO_ASSERT(first.ok() && second.ok());
+            EXPECT_EQ(first->pulses_us, second->pulses_us) << "a channel still moving after the stop";
         },
         kDeadline);
 }
+
+INSTANTIATE_TEST_SUITE_P(Boards, EmergencyStop,
+                         ::testing::Values(device::BoardKind::botboarduino, device::BoardKind::ssc32u),
+                         testing::board_name);
 
 TEST(JobControl, OnlyOneJobAtATime) {
     Stack stack("default.json");

@@ -128,7 +128,7 @@ boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, Jo
     EXPECT_FALSE(stack.service().busy());
 }
 
-// The link pulled out mid-job, on armd's firmware and on a stock SSC-32U alike.
+// The link pulled out and the board reset mid-job, on armd's firmware and on a stock SSC-32U alike.
 class JobFaultsOnBothBoards : public ::testing::TestWithParam<device::BoardKind> {
 protected:
     device::BoardKind board() const { return GetParam(); }
@@ -161,8 +161,8 @@ TEST_P(JobFaultsOnBothBoards, ALinkPulledOutInEveryPhaseAHundredTimesLosesNothin
         std::chrono::seconds(600));
 }
 
-TEST(JobFaults, ABoardResetMidJobInterruptsItAndTheLinkResyncs) {
-    Stack stack("fault-rounds.json");
+TEST_P(JobFaultsOnBothBoards, ABoardResetMidJobInterruptsItAndTheLinkResyncs) {
+    Stack stack(testing::StackOptions{"fault-rounds.json", 20.0, {}, board()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
