@@ -54,11 +54,15 @@ void expect_sorted(Stack& stack, const JobSnapshot& job, const Expected& expecte
 
 JobParams count_of(SortMode mode) { return JobParams{mode, kObjects, std::nullopt}; }
 
-// Each mode on armd's firmware and on a stock SSC-32U: the same page of results from both.
+// Each mode on armd's firmware and on a stock SSC-32U: the same page of results from both. The
+// SSC-32U is polled on the host's clock, so at 20× a host that stalls 5 ms has lost 100 ms of the
+// arm's: its samples then land beside the moves they belong to, which no real board at 1× sees.
+// At 10× the same stall costs half as much, and the proof stays on 50 objects.
 class SortingModes : public ::testing::TestWithParam<device::BoardKind> {
 protected:
+    double time_factor() const { return GetParam() == device::BoardKind::ssc32u ? 10.0 : 20.0; }
     testing::StackOptions options(std::string scenario) const {
-        return testing::StackOptions{std::move(scenario), 20.0, {}, GetParam()};
+        return testing::StackOptions{std::move(scenario), time_factor(), {}, GetParam()};
     }
 };
 
@@ -105,7 +109,7 @@ void big_grids(const arm::ArmConfig& arm, SortingConfig& config) {
 
 TEST_P(SortingModes, ModeThreePlacesFiftyObjectsInTheNextFreeSlotOfTheirArea) {
     const auto arm = arm::load_arm_config(ARMD_CONFIG_DIR "/al5d.json").value();
-    Stack stack({"fifty-sort.json", 20.0, [&](SortingConfig& c) { big_grids(arm, c); }, GetParam()});
+    Stack stack({"fifty-sort.json", time_factor(), [&](SortingConfig& c) { big_grids(arm, c); }, GetParam()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
