@@ -151,10 +151,14 @@ void Ssc32uCore::check_readback(const std::array<std::uint8_t, channel_count>& r
         const auto r = read[static_cast<std::size_t>(ch)];
         const bool at_target = std::abs(r * kQuantumUs - plan.to_us) < kQuantumUs;
         const bool on_course = agrees(plan, r, asked, answered);
-        if (plan.active && at_target && (done || expected_us(plan, asked) == plan.to_us)) {
+        const bool due = expected_us(plan, asked) == plan.to_us;
+        // A board gone idle with this channel short of its target lost the group: a move of a few
+        // µs (the planner's short segments) lies within the course's tolerance all the same.
+        const bool fell_short = plan.active && due && done && !at_target;
+        if (plan.active && at_target && (done || due)) {
             plan.active = false;
             plan.suspect = 0;
-        } else if (on_course) {
+        } else if (on_course && !fell_short) {
             plan.suspect = 0;
         } else if (++plan.suspect >= kSuspectReads) {
             to_correct_.push_back(ch);

@@ -128,7 +128,9 @@ boost::asio::awaitable<void> disconnect_round(Stack& stack, LinkWatch& watch, Jo
     EXPECT_FALSE(stack.service().busy());
 }
 
-// The link pulled out and the board reset mid-job, on armd's firmware and on a stock SSC-32U alike.
+// On armd's firmware and on a stock SSC-32U alike. Against byte noise the firmware's checksum
+// refuses a damaged line; the SSC-32U has none, and reading its pulses back catches a damaged
+// group: either way no object ends anywhere but where its class sends it.
 class JobFaultsOnBothBoards : public ::testing::TestWithParam<device::BoardKind> {
 protected:
     device::BoardKind board() const { return GetParam(); }
@@ -220,9 +222,9 @@ TEST(JobFaults, AJobThatFindsAnObjectInTheJawsPublishesIt) {
         std::chrono::seconds(120));
 }
 
-TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
+TEST_P(JobFaultsOnBothBoards, ByteNoiseOnTheLineIsCaughtAndSortingStaysRight) {
     constexpr int kObjects = 10;
-    Stack stack("fault-rounds.json");
+    Stack stack(testing::StackOptions{"fault-rounds.json", 20.0, {}, board()});
     stack.run(
         [&]() -> boost::asio::awaitable<void> {
             co_await stack.connect();
@@ -236,8 +238,9 @@ TEST(JobFaults, ByteNoiseOnTheLineIsRefusedByTheChecksumAndSortingStaysRight) {
                 s.set_line_faults(0.0, 0.0);
                 return 0;
             });
-            // A damaged line is refused by its checksum and sent again, so the noise costs time,
-            // not objects: the job completes with every object sorted.
+            // A damaged line is refused by its checksum and sent again (or, on an SSC-32U, shows
+            // in the pulses read back and is sent again), so the noise costs time, not objects:
+            // the job completes with every object sorted.
             EXPECT_EQ(ended.state, JobState::completed) << to_string(ended.state) << ": " << ended.message;
             EXPECT_EQ(ended.sorted(), kObjects) << ended.message;
             // A byte damaged into a '!' is no emergency stop: that takes two in a row.
