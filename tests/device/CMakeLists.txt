@@ -3,6 +3,7 @@ add_executable(armd_device_tests
     codec_test.cpp
     move_command_test.cpp
     publisher_test.cpp
+    ssc32u_link_test.cpp
     link_test.cpp)
 target_link_libraries(armd_device_tests PRIVATE armd_device armd_sim GTest::gtest_main)
 target_compile_definitions(armd_device_tests PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

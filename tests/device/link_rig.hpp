@@ -93,15 +93,32 @@ private:
     Subscription subscription_;
 };
 
+// The board URL for a port: armd's firmware as it is, an SSC-32U's with its scheme and any query
+// (board_url.hpp), which the tests of the SSC-32U's link set.
+struct UrlForm {
+    std::string scheme;
+    std::string query;
+};
+
 struct LinkRig {
     explicit LinkRig(const std::string& scenario_name = "empty-area", sim::SimOptions sim_options = fast(),
-                     bool over_tcp = false)
+                     bool over_tcp = false, UrlForm form = {})
         : link_path(unique_link_path()),
           sim(shipped_arm(), shipped_sensor(), scenario(scenario_name), with_ports(sim_options, over_tcp, link_path)),
           device(io.get_executor(),
-                 test_options(over_tcp ? "tcp://127.0.0.1:" + std::to_string(*sim.tcp_port()) : link_path.string()),
+                 rig_options(form.scheme +
+                                 (over_tcp ? "tcp://127.0.0.1:" + std::to_string(*sim.tcp_port()) : link_path.string()) +
+                                 form.query,
+                             sim_options.time_factor),
                  shipped_arm(), shipped_sensor()),
           log(io, device) {}
+
+    // An SSC-32U is polled on the host's clock, which the simulator's runs faster than.
+    static DeviceOptions rig_options(std::string url, double time_factor) {
+        auto options = test_options(std::move(url));
+        options.board_time_factor = time_factor;
+        return options;
+    }
 
     static sim::SimOptions fast() {
         sim::SimOptions o;
