@@ -43,6 +43,19 @@ void BoardCore::update_joint_angles() {
     state_.gripper_width_m = width.ok() ? std::optional<double>(width.value()) : std::nullopt;
 }
 
+StatusLine BoardCore::status_line() const {
+    StatusLine status;
+    status.state = state_.firmware;
+    status.pulses_us = state_.pulses_us;
+    status.moving = state_.moving;
+    status.now_ms = state_.board_time_ms;
+    if (const auto last = state_.ir.latest(1); !last.empty()) {
+        status.ir_raw = last.front().raw;
+        status.ir_time_ms = last.front().board_time_ms;
+    }
+    return status;
+}
+
 void BoardCore::changed(EventKind kind, std::string detail) {
     ++state_.version;
     for (auto it = watchers_.begin(); it != watchers_.end();) {

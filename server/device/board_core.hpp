@@ -66,6 +66,8 @@ protected:
     boost::asio::awaitable<Status> wait_for(Check check, std::chrono::milliseconds timeout);
     void set_link(LinkState link, std::string reason);
     void update_joint_angles();
+    // The state as a status report: what query_status answers once a fresh one is in.
+    StatusLine status_line() const;
     // The pulse limits, before anything reaches the wire. Error code: errors::invalid_argument.
     Status check_group(const std::vector<arm::ServoTarget>& group) const;
 

@@ -280,16 +280,7 @@ asio::awaitable<Result<StatusLine>> Ssc32uCore::query_status() {
     const auto keep = self();
     if (!session_) co_return make_error(errors::link_down, "not connected");
     if (auto polled = co_await poll_status(); !polled) co_return polled.error();
-    StatusLine status;
-    status.state = state_.firmware;
-    status.pulses_us = state_.pulses_us;
-    status.moving = state_.moving;
-    status.now_ms = state_.board_time_ms;
-    if (const auto last = state_.ir.latest(1); !last.empty()) {
-        status.ir_raw = last.front().raw;
-        status.ir_time_ms = last.front().board_time_ms;
-    }
-    co_return status;
+    co_return status_line();
 }
 
 }  // namespace armd::device
