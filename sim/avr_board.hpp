@@ -42,6 +42,7 @@ public:
     std::array<double, 6> pulses_us() const override;
     bool real_time_only() const override { return true; }
     std::uint32_t uart_baud() const override;
+    bool times_its_uart() const override { return true; }
 
 private:
     struct PinWatch {

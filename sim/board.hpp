@@ -33,6 +33,9 @@ public:
     virtual bool real_time_only() const = 0;
     // The speed its UART runs at now: a client at another speed sees garbage (line_speed.hpp).
     virtual std::uint32_t uart_baud() const = 0;
+    // Whether its UART already takes a frame's time per byte (simavr's does); for the others the
+    // simulator paces the line at uart_baud().
+    virtual bool times_its_uart() const = 0;
 };
 
 }  // namespace armd::sim

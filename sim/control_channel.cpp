@@ -35,6 +35,12 @@ nlohmann::json apply_control(Simulator& simulator, const nlohmann::json& request
         simulator.set_line_faults(garbage, drop);
         return ok();
     }
+    if (cmd == "inject") {
+        const auto bytes = request.value("bytes", std::string());
+        if (bytes.empty()) return refused("inject needs \"bytes\": what the other writer sends");
+        simulator.inject(bytes);
+        return ok();
+    }
     if (cmd == "sensor") {
         const auto fault = request.value("fault", std::string("none"));
         if (fault == "none") simulator.set_sensor_fault(SensorFault::none);
@@ -43,7 +49,7 @@ nlohmann::json apply_control(Simulator& simulator, const nlohmann::json& request
         else return refused("fault must be none, stuck or noisy");
         return ok();
     }
-    return refused("unknown cmd \"" + cmd + "\": truth, reset, unplug, plug, line, sensor");
+    return refused("unknown cmd \"" + cmd + "\": truth, reset, unplug, plug, line, inject, sensor");
 }
 
 ControlChannel::ControlChannel(boost::asio::io_context& io, Simulator& simulator) : simulator_(simulator) {

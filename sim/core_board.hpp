@@ -24,6 +24,7 @@ public:
     std::array<double, 6> pulses_us() const override { return pulses_us_; }
     bool real_time_only() const override { return false; }
     std::uint32_t uart_baud() const override { return 115'200; }
+    bool times_its_uart() const override { return false; }
 
 
 private:

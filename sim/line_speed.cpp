@@ -1,5 +1,6 @@
 #include "sim/line_speed.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace armd::sim {
@@ -50,6 +51,24 @@ std::string reframe(std::string_view bytes, std::uint32_t tx_baud, std::uint32_t
 std::string across_line(std::string_view bytes, std::uint32_t tx_baud, std::optional<std::uint32_t> rx_baud) {
     if (!rx_baud || std::abs(static_cast<double>(tx_baud) / *rx_baud - 1.0) < 0.005) return std::string(bytes);
     return reframe(bytes, tx_baud, *rx_baud);
+}
+
+void PacedLine::push(std::string_view bytes, std::uint64_t now_us) {
+    if (bytes.empty()) return;
+    // An idle line starts the first byte now; a busy one queues it behind the rest.
+    if (pending_.empty()) next_due_us_ = std::max(next_due_us_, static_cast<double>(now_us)) + frame_us_;
+    pending_.append(bytes);
+}
+
+std::string PacedLine::arrived(std::uint64_t now_us) {
+    if (pending_.empty() || next_due_us_ > static_cast<double>(now_us)) return {};
+    const auto due = static_cast<std::size_t>((static_cast<double>(now_us) - next_due_us_) / frame_us_) + 1;
+    const auto n = std::min(due, pending_.size());
+    std::string out = pending_.substr(0, n);
+    pending_.erase(0, n);
+    next_due_us_ += static_cast<double>(n) * frame_us_;
+    if (pending_.empty()) next_due_us_ -= frame_us_;  // the line is free from the last stop bit on
+    return out;
 }
 
 }  // namespace armd::sim

@@ -114,6 +114,7 @@ void Simulator::advance(std::uint64_t target_us) {
     while (sim_us_ < target_us) {
         const std::uint64_t slice = std::min(kSliceUs, target_us - sim_us_);
         sim_us_ += slice;
+        deliver();
         board_->advance_to(now_ms());
         const auto pulses = board_->pulses_us();
         for (int ch = 0; ch < kServoCount; ++ch) world_.command_pulse(ch, pulses[static_cast<std::size_t>(ch)]);
@@ -129,14 +130,41 @@ void Simulator::advance(std::uint64_t target_us) {
 void Simulator::to_host(std::string_view bytes) {
     line_.to_host += bytes.size();
     const std::string sent = faults_.apply(bytes);
-    for (auto& port : ports_) port->send(across_line(sent, board_->uart_baud(), port->client_baud()));
+    if (board_->times_its_uart()) {
+        for (auto& port : ports_) port->send(across_line(sent, board_->uart_baud(), port->client_baud()));
+        return;
+    }
+    to_ports_.set_baud(board_->uart_baud());
+    to_ports_.push(sent, sim_us_);
 }
 
 void Simulator::from_host(const Port& from, std::string_view bytes) {
     line_.from_host += bytes.size();
     const auto client = from.client_baud();
-    const std::string arrived = client ? across_line(bytes, *client, board_->uart_baud()) : std::string(bytes);
-    board_->receive(faults_.apply(arrived), now_ms());
+    const std::string arrived = faults_.apply(client ? across_line(bytes, *client, board_->uart_baud()) : std::string(bytes));
+    if (board_->times_its_uart()) {
+        board_->receive(arrived, now_ms());
+        return;
+    }
+    to_board_.set_baud(board_->uart_baud());
+    to_board_.push(arrived, sim_us_);
+}
+
+void Simulator::inject(std::string_view bytes) {
+    if (board_->times_its_uart()) {
+        board_->receive(bytes, now_ms());
+        return;
+    }
+    to_board_.set_baud(board_->uart_baud());
+    to_board_.push(bytes, sim_us_);
+}
+
+// What has crossed the line by now, each way.
+void Simulator::deliver() {
+    if (const auto in = to_board_.arrived(sim_us_); !in.empty()) board_->receive(in, now_ms());
+    if (const auto out = to_ports_.arrived(sim_us_); !out.empty()) {
+        for (auto& port : ports_) port->send(across_line(out, board_->uart_baud(), port->client_baud()));
+    }
 }
 
 void Simulator::reset_pulsed() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }

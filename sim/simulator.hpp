@@ -14,6 +14,7 @@
 
 #include "sim/board.hpp"
 #include "sim/line_faults.hpp"
+#include "sim/line_speed.hpp"
 #include "sim/port.hpp"
 #include "sim/ssc32u_board.hpp"
 #include "sim/unit.hpp"
@@ -69,6 +70,9 @@ public:
     void set_unplugged(bool unplugged);
     void set_line_faults(double garbage_rate, double drop_rate) { faults_.set(garbage_rate, drop_rate); }
     void reset_board();
+    // Bytes another program writes to the board's line (a terminal left open on the port, a
+    // second armd), after whatever armd has on the wire.
+    void inject(std::string_view bytes);
     void set_sensor_fault(SensorFault fault) { world_.set_sensor_fault(fault); }
 
     const World& world() const { return world_; }
@@ -80,6 +84,7 @@ private:
     void advance(std::uint64_t target_us);
     void to_host(std::string_view bytes);
     void from_host(const Port& from, std::string_view bytes);
+    void deliver();
     void reset_pulsed();
 
     boost::asio::io_context& io_;
@@ -90,6 +95,8 @@ private:
     std::vector<std::unique_ptr<Port>> ports_;
     LineFaults faults_;
     LineCounters line_;
+    PacedLine to_board_;  // bytes on the wire, for a board that does not time its own UART
+    PacedLine to_ports_;
     boost::asio::steady_timer tick_timer_;
     boost::asio::steady_timer unplug_timer_;
     std::chrono::steady_clock::time_point wall_start_;

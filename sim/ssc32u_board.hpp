@@ -37,6 +37,7 @@ public:
     std::array<double, 6> pulses_us() const override;
     bool real_time_only() const override { return false; }
     std::uint32_t uart_baud() const override { return settings_.baud; }
+    bool times_its_uart() const override { return false; }
 
 private:
     // A channel's pulse runs linearly from `from_us` at `start_ms` to `to_us` at `end_ms`

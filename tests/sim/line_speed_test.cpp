@@ -42,5 +42,37 @@ TEST(LineSpeed, ALineWithoutASpeedIsPassedAsIs) {
     EXPECT_EQ(across_line("", 115200, 9600u), "");
 }
 
+// 10 bits a byte: at 9600 baud a byte's stop bit ends 1041.7 µs after its start bit began.
+TEST(PacedLine, EachByteArrivesAFrameAfterTheOneBefore) {
+    PacedLine line;
+    line.set_baud(9600);
+    line.push("abc", 10'000);
+    EXPECT_EQ(line.arrived(11'000), "");
+    EXPECT_EQ(line.arrived(11'042), "a");
+    EXPECT_EQ(line.arrived(13'000), "b");
+    EXPECT_EQ(line.arrived(13'125), "c");
+    EXPECT_TRUE(line.empty());
+}
+
+TEST(PacedLine, BytesWrittenWhileTheLineIsBusyQueueBehindTheRest) {
+    PacedLine line;
+    line.set_baud(9600);
+    line.push("ab", 0);
+    line.push("c", 500);  // behind b, not 1.04 ms after its own write
+    EXPECT_EQ(line.arrived(3'000), "ab");
+    EXPECT_EQ(line.arrived(3'124), "");
+    EXPECT_EQ(line.arrived(3'125), "c");
+}
+
+TEST(PacedLine, AnIdleLineStartsTheNextByteWhenItIsWritten) {
+    PacedLine line;
+    line.set_baud(115'200);
+    line.push("a", 0);
+    EXPECT_EQ(line.arrived(1'000), "a");
+    line.push("b", 50'000);
+    EXPECT_EQ(line.arrived(50'086), "");
+    EXPECT_EQ(line.arrived(50'087), "b");
+}
+
 }  // namespace
 }  // namespace armd::sim

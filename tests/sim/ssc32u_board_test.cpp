@@ -307,7 +307,24 @@ public:
         if (fd_ >= 0) ::close(fd_);
     }
 
+    // Board time when the whole answer had arrived, at the board's own speed.
+    std::uint32_t ver_answered_ms(speed_t baud) {
+        const std::string answer = "SSC32-V2.50USB\r";
+        return answer_to_ver(baud, baud, [&](const std::string& read) { return read == answer; });
+    }
+
     std::string answer_to_ver(speed_t send_baud, speed_t read_baud) {
+        std::string read;
+        answer_to_ver(send_baud, read_baud, [&](const std::string& so_far) {
+            read = so_far;
+            return sim_.now_ms() >= 50;
+        });
+        return read;
+    }
+
+private:
+    // Writes VER, then reads until `done` says what was read is enough; the board time then.
+    std::uint32_t answer_to_ver(speed_t send_baud, speed_t read_baud, const std::function<bool(const std::string&)>& done) {
         fd_ = ::open(sim_.pty_path().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
         EXPECT_GE(fd_, 0);
         set_speed(send_baud);
@@ -321,12 +338,11 @@ public:
             for (ssize_t n; (n = ::read(fd_, buffer, sizeof buffer)) > 0;) {
                 read.append(buffer, static_cast<std::size_t>(n));
             }
-            return sim_.now_ms() >= 50;
+            return done(read);
         }));
-        return read;
+        return sim_.now_ms();
     }
 
-private:
     static SimOptions options(std::uint32_t board_baud) {
         SimOptions options;
         options.board = BoardKind::ssc32u;
@@ -359,6 +375,15 @@ private:
 TEST(Ssc32uBoard, ThroughThePtyVerIsAnsweredAtTheBoardsBaud) {
     EXPECT_EQ(Ssc32uOverPty(9600).answer_to_ver(B9600, B9600), "SSC32-V2.50USB\r");
     EXPECT_EQ(Ssc32uOverPty(115200).answer_to_ver(B115200, B115200), "SSC32-V2.50USB\r");
+}
+
+// VER's 4 bytes in and 15 back take 19.8 ms on the wire at 9600 baud, 1.7 ms at 115200, plus the
+// board's reply delay and the simulator's 2 ms steps.
+TEST(Ssc32uBoard, ThroughThePtyTheAnswerTakesItsTimeOnTheWire) {
+    const auto at_9600 = Ssc32uOverPty(9600).ver_answered_ms(B9600);
+    EXPECT_GE(at_9600, 19u);
+    EXPECT_LE(at_9600, 19u + 5u + 4u);
+    EXPECT_LE(Ssc32uOverPty(115200).ver_answered_ms(B115200), 2u + 5u + 4u);
 }
 
 TEST(Ssc32uBoard, ThroughThePtyAClientAtAnotherBaudReadsGarbage) {
