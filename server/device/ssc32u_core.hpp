@@ -47,6 +47,9 @@ private:
         std::uint32_t baud = 0;
         Clock::time_point opened{};
         Clock::time_point last_reply{};
+        // When the last byte written so far will have left the UART: the port takes a line at
+        // once, but at 9600 baud the board has a 40-byte group only 42 ms later.
+        Clock::time_point line_clear{};
         std::shared_ptr<Pending<Ok>> reply;  // set while an exchange waits
         std::size_t reply_bytes = 0;         // what completes it: that many bytes...
         bool reply_line = false;             // ...or a CR
@@ -74,8 +77,10 @@ private:
     // Sends `line` and waits for `bytes` bytes of reply (or, with 0, one CR-ended line). Error
     // codes: errors::timeout, errors::link_down. The caller holds the line.
     boost::asio::awaitable<Result<std::string>> exchange(std::string line, std::size_t bytes);
-    std::chrono::milliseconds exchange_timeout(std::size_t out, std::size_t in) const;
+    Clock::time_point reply_deadline(std::size_t in) const;
     std::chrono::milliseconds wall(std::chrono::milliseconds board) const;
+    // The wall time `bytes` take on the wire at the session's baud, 10 bits a byte.
+    Clock::duration wire_time(std::size_t bytes) const;
 
     // The link (ssc32u_link.cpp): find the board's baud, poll it while it answers.
     boost::asio::awaitable<void> run(std::uint64_t generation);
@@ -84,6 +89,7 @@ private:
     boost::asio::awaitable<void> poll(std::uint64_t generation);
     boost::asio::awaitable<Status> poll_ir();
     boost::asio::awaitable<Status> poll_status();
+    bool group_ended_since(Clock::time_point last_status) const;
     bool current(std::uint64_t generation) const { return running_ && generation == generation_; }
     void link_lost(const std::string& reason);
     bool reads_as_reset(const std::array<std::uint8_t, channel_count>& read) const;
@@ -102,6 +108,7 @@ private:
     boost::asio::awaitable<void> correct(std::vector<int> channels);
     boost::asio::awaitable<Result<std::array<std::uint8_t, channel_count>>> read_pulses();
     boost::asio::awaitable<Status> hold_where_read();
+    boost::asio::awaitable<Status> stop_every_channel();
 
     BoardUrl url_;
     bool running_ = false;
@@ -111,6 +118,8 @@ private:
     bool line_busy_ = false;
     std::deque<std::shared_ptr<Pending<Ok>>> line_waiters_;
     std::array<ChannelPlan, channel_count> plans_{};
+    std::array<std::uint16_t, channel_count> read_us_{};  // each pulse as the latest poll read it
+    Clock::time_point live_read_at_{};  // the latest poll whose pulses did not read as a reset
     int zero_polls_ = 0;  // polls in a row that read as a reset (reads_as_reset)
     int discard_ir_reads_ = 0;                     // first reads of an input after it switched to analog
     std::vector<int> to_correct_;

@@ -54,6 +54,7 @@ void Ssc32uCore::start_read(const std::shared_ptr<Session>& session) {
 void Ssc32uCore::write(std::string bytes) {
     if (!session_) return;
     state_.counters.bytes_sent += bytes.size();
+    session_->line_clear = std::max(session_->line_clear, Clock::now()) + wire_time(bytes.size());
     session_->writes.push_back(std::move(bytes));
     pump_writes(session_);
 }
@@ -76,40 +77,47 @@ std::chrono::milliseconds Ssc32uCore::wall(std::chrono::milliseconds board) cons
     return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(static_cast<double>(board.count()) / factor)));
 }
 
-// The bytes' time on the wire both ways at the session's baud (10 bits a byte), the board's reply
-// delay (at most 5 ms, its user guide), and room for a busy host. Short, because a query the line
-// damaged (the board ignores it and answers nothing) holds the poll for all of it: a late reply is
-// told from its successor's only by being stale, which the read-back's two-in-a-row and the
-// samples' outlier test absorb. A simulated board's faster clock shrinks the host's room too,
-// down to a floor a loaded test machine still meets.
-std::chrono::milliseconds Ssc32uCore::exchange_timeout(std::size_t out, std::size_t in) const {
+Clock::duration Ssc32uCore::wire_time(std::size_t bytes) const {
+    const auto baud = session_ && session_->baud ? session_->baud : kSsc32uBauds.front();
+    const double seconds = static_cast<double>(bytes) * 10.0 / baud / std::max(1.0, options_.board_time_factor);
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// The query's last byte leaves when everything written before it has (line_clear), the answer
+// takes its own wire time after the board's reply delay (at most 5 ms, its user guide), and a busy
+// host gets some room. Short, because a query the line damaged (the board ignores it and answers
+// nothing) holds the poll for all of it: a late reply is told from its successor's only by being
+// stale, which the read-back's two-in-a-row and the samples' outlier test absorb. A simulated
+// board's faster clock shrinks the host's room too, down to a floor a loaded test machine still
+// meets.
+Clock::time_point Ssc32uCore::reply_deadline(std::size_t in) const {
+    constexpr std::chrono::milliseconds kReplyDelay{5};
     constexpr std::chrono::milliseconds kHostRoom{40};
     constexpr std::chrono::milliseconds kHostRoomFloor{30};
-    const auto baud = session_ && session_->baud ? session_->baud : kSsc32uBauds.front();
-    const auto wire = std::chrono::milliseconds((out + in) * 10 * 1000 / baud + 5);
-    return wall(wire) + std::min(std::max(wall(kHostRoom), kHostRoomFloor), options_.command_timeout);
+    const auto room = std::min(std::max(wall(kHostRoom), kHostRoomFloor), options_.command_timeout);
+    return std::max(session_->line_clear, Clock::now()) + wire_time(in) + wall(kReplyDelay) + room;
 }
 
 asio::awaitable<Result<std::string>> Ssc32uCore::exchange(std::string line, std::size_t bytes) {
     const auto keep = self();
     const auto session = session_;
     if (!session) co_return make_error(errors::link_down, "not connected");
-    // Whatever is still queued ahead (a group line) is on the wire before this query is.
-    std::size_t ahead = 0;
-    for (const auto& queued : session->writes) ahead += queued.size();
-    const auto timeout = exchange_timeout(ahead + line.size(), bytes ? bytes : 16);
     session->inbox.clear();
     session->reply = std::make_shared<Pending<Ok>>(executor_);
     session->reply_bytes = bytes;
     session->reply_line = bytes == 0;
     const auto waiter = session->reply;
+    const auto asked = Clock::now();
     write(std::move(line));
-    const auto got = co_await waiter->wait(Clock::now() + timeout);
+    // A line reply (VER's) is taken as 16 bytes.
+    const auto deadline = reply_deadline(bytes ? bytes : 16);
+    const auto got = co_await waiter->wait(deadline);
     if (session != session_) co_return make_error(errors::link_down, "link lost during an exchange");
     session->reply.reset();
     if (!got) {
         ++state_.counters.timeouts;
-        co_return make_error(errors::timeout, "no reply within " + std::to_string(timeout.count()) + " ms");
+        const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - asked).count();
+        co_return make_error(errors::timeout, "no reply within " + std::to_string(waited) + " ms");
     }
     session->last_reply = Clock::now();
     if (bytes == 0) co_return session->inbox.substr(0, session->inbox.find('\r'));

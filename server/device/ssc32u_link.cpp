@@ -144,12 +144,16 @@ asio::awaitable<void> Ssc32uCore::poll(std::uint64_t generation) {
     const auto session = session_;
     asio::steady_timer tick(executor_);
     auto next = Clock::now();
+    Clock::time_point last_status{};
     for (int cycle = 0; current(generation) && session_ == session; ++cycle) {
         next += wall(kPollPeriod);
         // A missed reply is noise until the board has been silent for the silence timeout.
         (void)co_await poll_ir();
         if (session_ != session) break;
-        if (cycle % status_every(session->baud, state_.any_moving()) == 0) (void)co_await poll_status();
+        if (cycle % status_every(session->baud, state_.any_moving()) == 0 || group_ended_since(last_status)) {
+            last_status = Clock::now();
+            (void)co_await poll_status();
+        }
         if (session_ != session) break;
         const auto silent = Clock::now() - session->last_reply;
         if (silent > options_.silence_timeout) {
@@ -161,6 +165,17 @@ asio::awaitable<void> Ssc32uCore::poll(std::uint64_t generation) {
         boost::system::error_code ec;
         co_await tick.async_wait(asio::redirect_error(asio::use_awaitable, ec));
     }
+}
+
+// A group's time ran out since the last status poll: read now, and the planner learns it is done
+// (and sends the next) within a cycle, not at the next scheduled poll. At 9600 baud that saves up
+// to 80 ms on each of the short segments of a straight-line move.
+bool Ssc32uCore::group_ended_since(Clock::time_point last_status) const {
+    const auto now = Clock::now();
+    return std::ranges::any_of(plans_, [&](const ChannelPlan& plan) {
+        const auto end = plan.sent + wall(plan.duration);
+        return plan.active && end > last_status && end <= now;
+    });
 }
 
 asio::awaitable<Status> Ssc32uCore::poll_ir() {
@@ -209,6 +224,7 @@ asio::awaitable<Status> Ssc32uCore::poll_status() {
     // left out of the state until the second tells which it was.
     if (zero_polls_ >= 2) board_reset_seen(read);
     if (zero_polls_ > 0) co_return Ok{};
+    live_read_at_ = answered;
     check_readback(read, done, asked, answered);
     state_.board_time_ms = board_time_ms();
     ++state_.counters.status_reports;
@@ -259,6 +275,7 @@ void Ssc32uCore::link_lost(const std::string& reason) {
     ++state_.counters.disconnects;
     state_.moving = {};
     for (auto& plan : plans_) plan.active = false;
+    live_read_at_ = {};
     set_link(LinkState::disconnected, reason);
 }
 

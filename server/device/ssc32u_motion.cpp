@@ -28,6 +28,10 @@ constexpr int kSuspectReads = 2;
 constexpr int kQuantumUs = 10;
 constexpr std::chrono::milliseconds kFrameLag{25};
 
+// How recent a read-back of every pulse, none reading as a reset, stands for the check before a
+// group: the poll period.
+constexpr std::chrono::milliseconds kFreshRead{40};
+
 // Where a channel put off course is taken back at, when its group has no time left: about 90°
 // a second, within every AL5D servo's rating (docs/device.md).
 constexpr int kCorrectionSpeedUsPerS = 1000;
@@ -88,22 +92,24 @@ asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::Ser
     if (state_.firmware == FirmwareState::estop || state_.firmware == FirmwareState::alarm)
         co_return errors::firmware_error(FW_ERR_LOCKED, "stopped while the group waited for the line");
     if (auto live = co_await check_not_reset(group); !live) co_return live.error();
-    const auto now = Clock::now();
+    if (!session_) co_return make_error(errors::link_down, "link lost before the group was sent");
+    write(move_command(group, duration) + "\r");
+    // The board starts the group when its CR arrives, a line's time from now at 9600 baud.
+    const auto starts = session_->line_clear;
     auto length = duration;
     for (const auto& t : group) {
-        const auto from = expected_us(plans_[static_cast<std::size_t>(t.channel)], now);
+        const auto from = expected_us(plans_[static_cast<std::size_t>(t.channel)], starts);
         if (t.speed_us_per_s > 0 && from != 0 && t.pulse_us != 0)
             length = std::max(length, std::chrono::milliseconds(
                                           (std::abs(t.pulse_us - from) * 1000 + t.speed_us_per_s - 1) / t.speed_us_per_s));
     }
     for (const auto& t : group) {
         auto& plan = plans_[static_cast<std::size_t>(t.channel)];
-        const auto from = expected_us(plan, now);
-        plan = ChannelPlan{from, static_cast<std::uint16_t>(t.pulse_us), now, from == 0 ? std::chrono::milliseconds{} : length,
-                           true, 0, 0};
+        const auto from = expected_us(plan, starts);
+        plan = ChannelPlan{from, static_cast<std::uint16_t>(t.pulse_us), starts,
+                           from == 0 ? std::chrono::milliseconds{} : length, true, 0, 0};
         state_.moving[static_cast<std::size_t>(t.channel)] = true;
     }
-    write(move_command(group, duration) + "\r");
     changed(EventKind::status, "group sent");
     co_return CommandReply{};
 }
@@ -111,12 +117,14 @@ asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::Ser
 // A board that restarted since the last poll would take this group as servos switched on, each
 // jumping at full speed from wherever it sagged to its target. So before a group one channel that
 // should be on is read (5 bytes, 5 ms at 9600 baud); only if it reads zero are all six read, and
-// a reset there refuses the group.
+// a reset there refuses the group. A poll that read every pulse within the last poll period (the
+// one that saw the previous segment done, typically) already tells as much: a reset since then
+// would slip through this read too, in the time the group spends on the wire after it.
 asio::awaitable<Status> Ssc32uCore::check_not_reset(const std::vector<arm::ServoTarget>& group) {
     const auto on = std::ranges::find_if(group, [&](const arm::ServoTarget& t) {
         return plans_[static_cast<std::size_t>(t.channel)].to_us != 0;
     });
-    if (on == group.end()) co_return Ok{};
+    if (on == group.end() || Clock::now() - live_read_at_ <= wall(kFreshRead)) co_return Ok{};
     auto one = co_await exchange("QP" + std::to_string(on->channel) + "\r", 1);
     if (!one || one.value()[0] != 0) co_return Ok{};
     auto all = co_await read_pulses();
@@ -163,9 +171,9 @@ void Ssc32uCore::check_readback(const std::array<std::uint8_t, channel_count>& r
         } else if (++plan.suspect >= kSuspectReads) {
             to_correct_.push_back(ch);
         }
+        read_us_[static_cast<std::size_t>(ch)] = static_cast<std::uint16_t>(r * kQuantumUs);
         state_.moving[static_cast<std::size_t>(ch)] = plan.active;
-        state_.pulses_us[static_cast<std::size_t>(ch)] =
-            plan.active ? static_cast<std::uint16_t>(r * kQuantumUs) : plan.to_us;
+        state_.pulses_us[static_cast<std::size_t>(ch)] = plan.active ? read_us_[static_cast<std::size_t>(ch)] : plan.to_us;
     }
 }
 
@@ -184,23 +192,26 @@ asio::awaitable<void> Ssc32uCore::correct(std::vector<int> channels) {
             state_.firmware = FirmwareState::alarm;
             state_.last_alarm = AlarmLine{0, "channel " + std::to_string(ch) + ": pulse read back other than sent, " +
                                                  std::to_string(kMaxCorrections) + " corrections running"};
+            // Whatever the board is doing is not what armd sent: every channel stops where it is.
+            (void)co_await stop_every_channel();
             changed(EventKind::alarm, state_.last_alarm->text);
             co_return;
         }
         ++state_.counters.resends;
         const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>((now - plan.sent) *
                                                                                    std::max(1.0, options_.board_time_factor));
-        const auto from = state_.pulses_us[static_cast<std::size_t>(ch)];
+        const auto from = read_us_[static_cast<std::size_t>(ch)];
         const auto by_speed = std::chrono::milliseconds(std::abs(plan.to_us - from) * 1000 / kCorrectionSpeedUsPerS);
         length = std::max({length, plan.duration - elapsed, plan.to_us == 0 || from == 0 ? length : by_speed});
         group.push_back({ch, plan.to_us, 0});
     }
+    write(move_command(group, length) + "\r");
     for (const auto& t : group) {
         auto& plan = plans_[static_cast<std::size_t>(t.channel)];
         const auto resends = plan.resends;
-        plan = ChannelPlan{state_.pulses_us[static_cast<std::size_t>(t.channel)], plan.to_us, now, length, true, 0, resends};
+        plan = ChannelPlan{read_us_[static_cast<std::size_t>(t.channel)], plan.to_us, session_->line_clear, length, true, 0,
+                           resends};
     }
-    write(move_command(group, length) + "\r");
     changed(EventKind::counters, "resend");
 }
 
@@ -258,9 +269,17 @@ asio::awaitable<CommandResult> Ssc32uCore::clear_alarm() {
     co_return CommandReply{};
 }
 
-// STOP on every channel at once, ahead of every waiting exchange (ESC first drops whatever part
-// of a line the board holds), then held where the pulses read back, which also stops a channel
-// whose STOP the line damaged. Moves are refused until clear_alarm().
+// ESC first drops whatever part of a line the board holds; the hold then also stops a channel
+// whose STOP the line damaged. The caller holds the line.
+asio::awaitable<Status> Ssc32uCore::stop_every_channel() {
+    std::string stops = "\x1b";
+    for (int ch = 0; ch < channel_count; ++ch) stops += "STOP " + std::to_string(ch) + "\r";
+    write(std::move(stops));
+    co_return co_await hold_where_read();
+}
+
+// Every channel stopped where it is, ahead of every exchange still waiting for the line. Moves
+// are refused until clear_alarm().
 asio::awaitable<Status> Ssc32uCore::emergency_stop() {
     const auto keep = self();
     if (!session_) co_return make_error(errors::link_down, "not connected");
@@ -268,10 +287,7 @@ asio::awaitable<Status> Ssc32uCore::emergency_stop() {
     state_.last_alarm = AlarmLine{FW_ALARM_ESTOP, "emergency stop"};
     co_await take_line(true);
     LineTurn turn(*this);
-    std::string stops = "\x1b";
-    for (int ch = 0; ch < channel_count; ++ch) stops += "STOP " + std::to_string(ch) + "\r";
-    write(std::move(stops));
-    auto held = co_await hold_where_read();
+    auto held = co_await stop_every_channel();
     changed(EventKind::alarm, "ALARM:" + std::to_string(FW_ALARM_ESTOP) + " emergency stop");
     co_return held;
 }

@@ -9,6 +9,10 @@ using testing::LinkRig;
 using testing::UrlForm;
 using namespace std::chrono_literals;
 
+// The rates armd tries are the rates the simulated board can be set to: the same fact from its
+// user guide, declared on each side of the line.
+static_assert(kSsc32uBauds == sim::kSsc32uBauds);
+
 sim::SimOptions ssc32u_at(std::uint32_t baud) {
     auto options = LinkRig::fast();
     options.board = sim::BoardKind::ssc32u;
@@ -60,6 +64,41 @@ TEST(Ssc32uLink, AGroupEndsReadBackAtItsTargetAndWhatTheBoardCannotDoIsRefused) 
         EXPECT_EQ(outside.error().code, errors::invalid_argument);
         EXPECT_EQ((co_await rig.device.save_settings()).error().code, errors::unsupported);
         EXPECT_EQ((co_await rig.device.send("$$")).error().code, errors::unsupported);
+    });
+}
+
+// Another writer on the port keeps sending channel 0 elsewhere: the read-back sees it off its
+// course, armd corrects it six times, then gives up, stops every channel where it is, and alarms.
+TEST(Ssc32uLink, AChannelThatWillNotStayWhereSentIsGivenUpAndEveryChannelStops) {
+    LinkRig rig("empty-area", ssc32u_at(38400), false, UrlForm{"ssc32u:", ""});
+    rig.run([&]() -> boost::asio::awaitable<void> {
+        co_await rig.ready();
+        const std::vector<arm::ServoTarget> start{{0, 1500, 0}, {1, 1500, 0}};
+        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
+        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        const std::vector<arm::ServoTarget> slow{{0, 1700, 0}, {1, 1900, 0}};  // 20 s of board time
+        CO_ASSERT_TRUE((co_await rig.device.move(slow, 20000ms)).ok());
+        boost::asio::steady_timer pause(rig.io);
+        const auto deadline = testing::Clock::now() + 5s;
+        while (rig.device.state().firmware != FirmwareState::alarm && testing::Clock::now() < deadline) {
+            rig.sim.call([](sim::Simulator& s) { s.inject("#0P1000\r"); });
+            pause.expires_after(5ms);
+            co_await pause.async_wait(boost::asio::use_awaitable);
+        }
+        const auto& state = rig.device.state();
+        CO_ASSERT_TRUE(state.firmware == FirmwareState::alarm, std::string(to_string(state.firmware)));
+        CO_ASSERT_TRUE(state.last_alarm.has_value());
+        EXPECT_NE(state.last_alarm->text.find("channel 0"), std::string::npos) << state.last_alarm->text;
+        EXPECT_GE(state.counters.resends, 6u);
+        // Channel 1 was a few per cent into its 20 s group: it stays where it was stopped.
+        const auto before = rig.sim.truth()["servos"][1]["commanded_us"].get<double>();
+        pause.expires_after(200ms);  // 2 s of board time
+        co_await pause.async_wait(boost::asio::use_awaitable);
+        const auto after = rig.sim.truth()["servos"][1]["commanded_us"].get<double>();
+        EXPECT_NEAR(after, before, 10.0);
+        EXPECT_LT(after, 1800.0);
+        const auto refused = co_await rig.device.move(start, 0ms);
+        EXPECT_EQ(refused.error().code, errors::firmware_error(FW_ERR_LOCKED, "").code);
     });
 }
 
