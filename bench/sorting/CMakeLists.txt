@@ -1,4 +1,15 @@
+add_library(armd_bench_sort_run STATIC sort_run.cpp)
+target_link_libraries(armd_bench_sort_run PUBLIC armd_sorting armd_sim)
+target_include_directories(armd_bench_sort_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(armd_bench_sort_run PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+armd_warnings(armd_bench_sort_run)
+
 add_executable(bench_sorting bench_sorting.cpp)
-target_link_libraries(bench_sorting PRIVATE armd_sorting armd_sim)
-target_compile_definitions(bench_sorting PRIVATE ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(bench_sorting PRIVATE armd_bench_sort_run)
 armd_warnings(bench_sorting)
+
+add_executable(bench_boards bench_boards.cpp)
+target_link_libraries(bench_boards PRIVATE armd_bench_sort_run)
+armd_warnings(bench_boards)
+add_test(NAME bench.boards.smoke COMMAND bench_boards --smoke)
+set_tests_properties(bench.boards.smoke PROPERTIES LABELS bench TIMEOUT 300)

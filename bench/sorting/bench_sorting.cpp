@@ -4,20 +4,14 @@
 // servo at a time) and with every servo at once regardless of the supply (the speed-only lower
 // bound), at the same speed caps. Goals (issue 5): <= 0.5x one-at-a-time, <= 1.25x the bound;
 // exits 1 when one is not met that some plan could meet (the bound may be above 0.5x one-at-a-time).
-#include <boost/asio/co_spawn.hpp>
-#include <boost/asio/io_context.hpp>
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 
-#include "arm/config_loader.hpp"
 #include "arm/inverse_kinematics.hpp"
 #include "arm/kinematics.hpp"
 #include "motion/joint_move.hpp"
-#include "sim/sim_host.hpp"
-#include "sorting/sorting_service.hpp"
+#include "sort_run.hpp"
 
 #include "bench_must.hpp"
 
@@ -77,56 +71,17 @@ Legs reference_legs(const motion::MotionModel& model, const sorting::SortingConf
 }  // namespace
 
 int main() {
-    const std::string file = ARMD_CONFIG_DIR "/al5d.json";
-    const auto arm = must(arm::load_arm_config(file), "config");
-    std::ifstream in(file);
-    const auto document = nlohmann::json::parse(in);
-    const auto sensor = must(sensor::sensor_model_from_config(document), "sensor");
-    const auto config = must(sorting::parse_sorting_config(document, arm), "sorting config");
-    const auto model = must(motion::make_motion_model(arm, {}), "motion model");
-    const auto scenario = must(sim::load_scenario(ARMD_CONFIG_DIR "/scenarios/default.json"), "scenario");
-
-    const auto dir = std::filesystem::temp_directory_path() / ("armd-bench-sorting-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    std::filesystem::copy_file(file, dir / "al5d.json");
-
-    sim::SimOptions sim_options;
-    sim_options.time_factor = kTimeFactor;
-    sim::SimHost sim(arm, sensor, scenario, sim_options);
-    boost::asio::io_context io;
-    device::DeviceOptions options;
-    options.url = sim.pty_path();
-    options.settings = device::board_settings_from_arm(arm);
-    options.settings.watchdog_ms = 20000;
-    options.settings.report_ms = 20;  // the moving flags' latency is part of every leg
-    options.heartbeat_interval = std::chrono::milliseconds(50);
-    device::Device device(io.get_executor(), options, arm, sensor);
-    auto store = must(store::Store::open((dir / "bench.sqlite").string()), "store");
-    sorting::SortingService service(io.get_executor(), device, store, model, sensor, config, dir / "al5d.json");
-
-    const int count = static_cast<int>(scenario.objects.size()) * 2;
-    std::optional<sorting::JobSnapshot> ended;
-    boost::asio::co_spawn(
-        io,
-        [&]() -> boost::asio::awaitable<void> {
-            device.start();
-            must(co_await device.wait_ready(std::chrono::seconds(20)), "connect");
-            must(service.start_job({sorting::SortMode::by_bucket, count, std::nullopt}), "start");
-            ended = co_await service.wait_until_idle();
-        },
-        [&](std::exception_ptr) {
-            device.stop();
-            io.stop();
-        });
-    io.run();
-    if (!ended || ended->state != sorting::JobState::completed) {
-        std::fprintf(stderr, "job did not complete: %s\n", ended ? ended->message.c_str() : "-");
-        return 1;
-    }
-    store::ObjectQuery query;
-    query.filter.job_id = ended->id;
-    query.limit = 1000;
-    const auto rows = must(store.query_objects(query), "query").rows;
+    const auto bench = bench::load_sort_bench();
+    const auto& arm = bench.arm;
+    const auto& sensor = bench.sensor;
+    const auto& config = bench.config;
+    const auto& model = bench.model;
+    const auto& scenario = bench.scenario;
+    bench::SortRunOptions options;
+    options.time_factor = kTimeFactor;
+    options.report_ms = 20;  // the moving flags' latency is part of every leg
+    options.objects = static_cast<int>(scenario.objects.size()) * 2;
+    const auto rows = bench::run_sort(bench, options).rows;
 
     const Eigen::Vector3d left = arm::grip_frame(arm.geometry, config.poses.bucket_left.q).translation();
     const Eigen::Vector3d right = arm::grip_frame(arm.geometry, config.poses.bucket_right.q).translation();
@@ -135,7 +90,7 @@ int main() {
     std::printf("sort cycle, mode 2, %s\n%s, speed margin %.0f %%, budget %d mA, status report %d ms, "
                 "time factor %.0f\n\n",
                 scenario.name.c_str(), arm.name.c_str(), model.settings.speed_margin * 100, model.budget_ma,
-                options.settings.report_ms, kTimeFactor);
+                *options.report_ms, kTimeFactor);
     std::printf("%-8s %6s %12s %14s %12s %10s %10s\n", "object", "n", "simulated", "one-at-a-time", "speed bound",
                 "/ serial", "/ bound");
     double sim_total = 0, serial_total = 0, bound_total = 0;
@@ -176,7 +131,6 @@ int main() {
                 bound_met ? "met" : "NOT met");
     std::printf("each reference includes the same IR readings: %.3f s each (%d samples at %.1f ms)\n", reading_s,
                 m.settle_samples + m.samples, sensor.update_period_s * 1000);
-    std::filesystem::remove_all(dir);
     // No plan beats the bound: a goal beyond it fails the run only where some plan could meet it.
     const bool serial_reachable = bound_total / serial_total <= 0.5;
     return bound_met && (serial_met || !serial_reachable) ? 0 : 1;
