@@ -7,6 +7,7 @@
 #include "app/cli_args.hpp"
 #include "app/serve_options.hpp"
 #include "app/subcommands.hpp"
+#include "device/board_url.hpp"
 #include "device/serial_ports.hpp"
 #include "doctor/board_checks.hpp"
 #include "flash/firmware_image.hpp"
@@ -18,11 +19,12 @@ namespace {
 namespace asio = boost::asio;
 
 const char* const kUsage =
-    "usage: armd doctor [--device PORT] [--config FILE]\n"
+    "usage: armd doctor [--device URL] [--config FILE]\n"
     "  checks the board armd would drive: the port, the firmware and its version, the reset\n"
     "  cause, the settings in EEPROM, the servos, the IR sensor and the servos' calibration in the\n"
     "  config. Nothing moves.\n"
-    "  --device  the board's serial port (or pty, tcp://host:port); default: the one USB serial port\n"
+    "  --device  the board: its serial port (or pty, tcp://host:port), ssc32u:PORT[?baud=N] for an\n"
+    "            SSC-32U (docs/device.md); default: the one USB serial port, armd's firmware\n"
     "  --config  the arm config the settings are compared with (default: the shipped al5d.json)\n"
     "  Exits 0 when every check passes, 1 otherwise. With armd serve running, GET /api/doctor.\n";
 
@@ -33,10 +35,15 @@ void print(const doctor::Check& check) {
     if (!check.ok) std::cout << "    \u2192 " << check.fix << '\n';
 }
 
-asio::awaitable<int> run_checks(std::string port, AppConfig config) {
+asio::awaitable<int> run_checks(std::string url, AppConfig config) {
+    const auto board = device::parse_board_url(url);
+    if (!board) {
+        std::cerr << "armd doctor: " << board.error().message << '\n';
+        co_return 2;
+    }
     // A tcp:// bridge has no port here to check.
-    if (!port.starts_with("tcp://")) {
-        const auto checked = doctor::check_port(port);
+    if (!board->transport.starts_with("tcp://")) {
+        const auto checked = doctor::check_port(board->transport);
         print(checked);
         if (!checked.ok) co_return 1;
     }
@@ -44,7 +51,7 @@ asio::awaitable<int> run_checks(std::string port, AppConfig config) {
     if (const auto image = flash::read_firmware_image(shipped_firmware_image()); image) expected.firmware_version = image->version;
     expected.settings = device::board_settings_from_arm(config.arm);
     device::DeviceOptions options;
-    options.url = port;
+    options.url = url;
     options.settings = expected.settings;
     device::Device device(co_await asio::this_coro::executor, options, config.arm, config.sensor);
     device.start();

@@ -72,9 +72,15 @@ asio::awaitable<Check> servos_check(device::Device& device) {
 }
 
 asio::awaitable<Check> sensor_check(device::Device& device) {
-    const auto samples = co_await device.wait_ir_samples(kSamples, 5s);
+    // An SSC-32U's 8-bit counts are four of the firmware's: a quiet live sensor stays on one
+    // count four times as long (as the measurement's stuck window, docs/device.md).
+    const bool ssc32u = device.board_kind() == device::BoardKind::ssc32u;
+    const std::size_t wanted = ssc32u ? 4 * kSamples : kSamples;
+    const auto samples = co_await device.wait_ir_samples(wanted, ssc32u ? 4 * 5s : 5s);
     if (!samples) {
-        co_return fail("sensor", "no IR readings: " + samples.error().message, "check the sensor's three wires (Vo to A0)");
+        co_return fail("sensor", "no IR readings: " + samples.error().message,
+                       ssc32u ? "check the sensor's three wires (Vo to the SSC-32U's input the URL names, A unless ir=)"
+                              : "check the sensor's three wires (Vo to A0)");
     }
     std::vector<double> volts;
     for (const auto& s : *samples) volts.push_back(s.volts);
@@ -158,6 +164,11 @@ asio::awaitable<std::vector<Check>> check_board(device::Device& device, const Ex
         checks = ssc32u_board_checks(device.state());
         checks.push_back(co_await servos_check(device));
         checks.push_back(co_await sensor_check(device));
+        co_return checks;
+    }
+    if ((!ready || !banner) && device.board_kind() == device::BoardKind::ssc32u) {
+        checks.push_back(fail("board", "no SSC-32U answered within 10 s: " + device.state().reason,
+                              "is it the board's port, powered, its baud one of 9600, 38400, 115200?"));
         co_return checks;
     }
     if (!ready || !banner) {

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_program(ARMD_PROMTOOL promtool)
 
 # The child process and its clients, shared with the suites that run cells (tests/mqtt).
-add_library(armd_app_test_support STATIC client.cpp serve_process.cpp)
+add_library(armd_app_test_support STATIC client.cpp command_output.cpp serve_process.cpp)
 target_include_directories(armd_app_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(armd_app_test_support PUBLIC GTest::gtest Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(armd_app_test_support PRIVATE
@@ -26,10 +26,11 @@ add_executable(armd_app_tests
     servo_operator.cpp
     servo_calibration_test.cpp
     commissioning_test.cpp
+    doctor_cli_test.cpp
     program_cli_test.cpp
     program_test.cpp
     metrics_test.cpp)
-target_link_libraries(armd_app_tests PRIVATE armd_app_test_support armd_store GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(armd_app_tests PRIVATE armd_app_test_support armd_store armd_sim GTest::gtest_main Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(armd_app_tests PRIVATE
     ARMD_BINARY="$<TARGET_FILE:armd>"
     ARMD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"

@@ -1,12 +1,10 @@
 // /metrics of a running appliance: every labelled series there from zero, the process and build
 // figures, and the whole exposition as promtool lints it.
-#include <sys/wait.h>
-
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <regex>
 
+#include "command_output.hpp"
 #include "fixture.hpp"
 #include "metrics_text.hpp"
 
@@ -22,21 +20,8 @@ protected:
     }
 };
 
-struct Lint {
-    int status = -1;
-    std::string output;  // stdout and stderr
-};
-
-Lint promtool_check(const std::filesystem::path& file) {
-    Lint lint;
-    const std::string command = std::string(ARMD_PROMTOOL) + " check metrics < " + file.string() + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return lint;
-    char buffer[512];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) lint.output.append(buffer, n);
-    const int status = ::pclose(pipe);
-    lint.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return lint;
+Output promtool_check(const std::filesystem::path& file) {
+    return run_command(std::string(ARMD_PROMTOOL) + " check metrics < " + file.string());
 }
 
 TEST_F(Metrics, EveryLabelledSeriesIsThereFromZero) {
@@ -89,9 +74,9 @@ TEST_F(Metrics, PromtoolFindsNothingToSay) {
               std::string::npos);
     const auto file = server().dir() / "metrics.prom";
     std::ofstream(file) << text;
-    const Lint lint = promtool_check(file);
-    EXPECT_EQ(lint.status, 0) << lint.output;
-    EXPECT_EQ(lint.output, "");
+    const Output lint = promtool_check(file);
+    EXPECT_EQ(lint.status, 0) << lint.text;
+    EXPECT_EQ(lint.text, "");
 }
 
 }  // namespace

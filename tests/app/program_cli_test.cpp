@@ -1,39 +1,18 @@
 // `armd program` against a running `armd serve --sim`, as an operator would use it from a shell:
 // a program file imported, checked, run to its end and exported again; a check into a keep-out
 // zone failing at its step; the command line's own refusals.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "command_output.hpp"
 #include "serve_process.hpp"
 
 namespace armd::app::test {
 namespace {
 
 using nlohmann::json;
-
-struct Output {
-    int status = -1;
-    std::string text;  // stdout and stderr
-};
-
-Output armd(const std::string& args) {
-    Output out;
-    const std::string command = std::string(ARMD_BINARY) + " " + args + " 2>&1 </dev/null";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return out;
-    char buffer[256];
-    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
-}
-
-bool has(const Output& out, const std::string& text) { return out.text.find(text) != std::string::npos; }
 
 const json kDemoSteps = json::parse(R"([
     {"move_joints": {"angles_deg": [0, 60, -60, -45, 0], "gripper_mm": 30}, "label": "over the area"},

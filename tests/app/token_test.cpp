@@ -1,33 +1,12 @@
 // The page's address with the token in its fragment: printed by the start that creates the
 // token, printed again by `armd token` (docs/server.md).
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
+#include "command_output.hpp"
 #include "serve_process.hpp"
 
 namespace armd::app::test {
 namespace {
-
-struct Output {
-    int status = -1;
-    std::string text;  // stdout and stderr
-};
-
-// `armd ARGS`, to its end.
-Output armd(const std::string& args) {
-    Output out;
-    const std::string command = std::string(ARMD_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return out;
-    char buffer[256];
-    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
-}
 
 Output armd_token(const std::string& args) { return armd("token " + args); }
 
