@@ -97,6 +97,11 @@ function notices(page) {
   return page.locator('#notices li').allTextContents();
 }
 
+test('the link line names the board and the rate it answered at, once', async () => {
+  const line = await operator.page.locator('#link-url').textContent();
+  assert.match(line, /^at \S+ \(armd firmware, 115200 baud\)$/);
+});
+
 test('a page without a token shows one prompt, no 401 notices, until the token is entered', async () => {
   const visitor = await openPage(browser, server, { token: null });
   const { page } = visitor;

@@ -14,11 +14,13 @@ import { showError, showTokenPrompt } from './notices.js';
 
 const BOARD_NAMES = { botboarduino: 'armd firmware', ssc32u: 'SSC-32U' };
 
-// Which kind of board the URL names, and the rate it answered at.
+// Which kind of board the URL names, unless its scheme already says (ssc32u:...), and the rate it
+// answered at.
 function boardText(link) {
   if (!link.board) return '';
-  const name = BOARD_NAMES[link.board] ?? link.board;
-  return link.baud ? ` (${name}, ${link.baud} baud)` : ` (${name})`;
+  const parts = link.url?.startsWith(`${link.board}:`) ? [] : [BOARD_NAMES[link.board] ?? link.board];
+  if (link.baud) parts.push(`${link.baud} baud`);
+  return parts.length ? ` (${parts.join(', ')})` : '';
 }
 
 const LINK_TONE = { connected: 'ok', ready: 'ok', online: 'ok', connecting: 'warn', handshake: 'warn', reconnecting: 'warn' };
