@@ -42,10 +42,11 @@ asio::awaitable<void> measure(device::Device& device, sim::SimHost& sim, asio::i
     const auto at = [&](double q) { return trips[static_cast<std::size_t>(q * (trips.size() - 1))]; };
     std::cout << "round trip over pty, " << trips.size() << " commands: min " << at(0) << " ms, median " << at(0.5)
               << " ms, p99 " << at(0.99) << " ms, max " << trips.back() << " ms\n";
-    // A pty has no baud rate: on the real line the bytes themselves take time.
+    // The simulator paces the line at 115200 baud: the round trip holds the bytes' own time.
     const double wire_ms = (device::frame_command(100, "#0P1500").size() + std::string("ok N100*XXXX\r\n").size()) /
                            kLineBytesPerSecond * 1000.0;
-    std::cout << "plus on a real 115200-baud line: " << wire_ms << " ms of wire time per #0P1500 round trip\n";
+    std::cout << "of which the wire at 115200 baud: " << wire_ms << " ms per #0P1500 round trip, the simulator's steps"
+                 " up to 2 ms\n";
 
     const auto before = sim.call([](sim::Simulator& s) { return s.line_counters(); });
     const auto start = Clock::now();
