@@ -50,6 +50,7 @@ private:
         // When the last byte written so far will have left the UART: the port takes a line at
         // once, but at 9600 baud the board has a 40-byte group only 42 ms later.
         Clock::time_point line_clear{};
+        std::shared_ptr<Pending<Ok>> drained;  // set while a group waits for the port to take it
         std::shared_ptr<Pending<Ok>> reply;  // set while an exchange waits
         std::size_t reply_bytes = 0;         // what completes it: that many bytes...
         bool reply_line = false;             // ...or a CR
@@ -74,6 +75,9 @@ private:
     void start_read(const std::shared_ptr<Session>& session);
     void write(std::string bytes);
     void pump_writes(const std::shared_ptr<Session>& session);
+    // Until the port has taken everything written so far. Error codes: errors::link_down,
+    // errors::timeout.
+    boost::asio::awaitable<Status> drain_writes();
     // Sends `line` and waits for `bytes` bytes of reply (or, with 0, one CR-ended line). Error
     // codes: errors::timeout, errors::link_down. The caller holds the line.
     boost::asio::awaitable<Result<std::string>> exchange(std::string line, std::size_t bytes);

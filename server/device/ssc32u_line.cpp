@@ -3,6 +3,7 @@
 // last: bytes that arrive while nothing is asked are stale or noise, and dropped.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "device/ssc32u_core.hpp"
 
@@ -66,10 +67,24 @@ void Ssc32uCore::pump_writes(const std::shared_ptr<Session>& session) {
         session->writing = false;
         if (!ec && session->writes.front().ends_with('\r')) self->last_line_written_ = Clock::now();
         session->writes.pop_front();
+        if (session->writes.empty() && session->drained) std::exchange(session->drained, nullptr)->complete(Ok{});
         if (session != self->session_) return;
         if (ec) self->link_lost("write failed: " + ec.message());
         else self->pump_writes(session);
     });
+}
+
+asio::awaitable<Status> Ssc32uCore::drain_writes() {
+    const auto session = session_;
+    if (!session) co_return make_error(errors::link_down, "not connected");
+    if (!session->writing && session->writes.empty()) co_return Ok{};
+    session->drained = std::make_shared<Pending<Ok>>(executor_);
+    const auto waiter = session->drained;
+    const auto taken = co_await waiter->wait(Clock::now() + options_.command_timeout);
+    if (session != session_) co_return make_error(errors::link_down, "link lost while the port took the line");
+    if (!taken) co_return make_error(errors::timeout, "the port took no line within " +
+                                                          std::to_string(options_.command_timeout.count()) + " ms");
+    co_return Ok{};
 }
 
 std::chrono::milliseconds Ssc32uCore::wall(std::chrono::milliseconds board) const {

@@ -272,6 +272,7 @@ void Ssc32uCore::link_lost(const std::string& reason) {
     const auto session = std::exchange(session_, nullptr);
     session->stream->close();
     if (session->reply) session->reply->complete(Ok{});
+    if (session->drained) session->drained->complete(Ok{});
     ++state_.counters.disconnects;
     state_.moving = {};
     for (auto& plan : plans_) plan.active = false;

@@ -111,6 +111,8 @@ asio::awaitable<CommandResult> Ssc32uCore::send_group(const std::vector<arm::Ser
         state_.moving[static_cast<std::size_t>(t.channel)] = true;
     }
     changed(EventKind::status, "group sent");
+    // Sent once the port has the line, as armd's firmware's group is once it answers `ok`.
+    if (auto taken = co_await drain_writes(); !taken) co_return taken.error();
     co_return CommandReply{};
 }
 

@@ -1,5 +1,7 @@
 #include "serve_process.hpp"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -69,7 +71,8 @@ void ServeProcess::start(std::vector<std::string> extra_args) {
     if (first) std::filesystem::copy_file(ARMD_CONFIG_DIR "/al5d.json", dir_ / "al5d.json");
     std::vector<std::string> args = {ARMD_BINARY, "serve", "--sim", "--listen", "127.0.0.1:" + std::to_string(port_),
                                      "--db", (dir_ / "armd.db").string(), "--config", (dir_ / "al5d.json").string(),
-                                     "--time-factor", "20", "--log-level", "warn"};
+                                     "--log-level", "warn"};
+    if (std::ranges::find(extra_args, "--time-factor") == extra_args.end()) args.insert(args.end(), {"--time-factor", "20"});
     args.insert(args.end(), extra_args.begin(), extra_args.end());
     int out[2];
     ASSERT_EQ(::pipe(out), 0);
