@@ -252,12 +252,15 @@ asio::awaitable<Status> Ssc32uCore::hold_where_read() {
     co_return Ok{};
 }
 
+// The arm stopped where it is (the jog's dead-man): as the emergency stop, ahead of the polls
+// waiting, but with no alarm. The read-back alone would not do: its two reads never agree while a
+// channel still turns.
 asio::awaitable<CommandResult> Ssc32uCore::hold() {
     const auto keep = self();
     if (!session_) co_return make_error(errors::link_down, "not connected");
-    co_await take_line(false);
+    co_await take_line(true);
     LineTurn turn(*this);
-    if (auto held = co_await hold_where_read(); !held) co_return held.error();
+    if (auto held = co_await stop_every_channel(); !held) co_return held.error();
     changed(EventKind::status, "hold");
     co_return CommandReply{};
 }

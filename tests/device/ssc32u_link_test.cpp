@@ -102,5 +102,33 @@ TEST(Ssc32uLink, AChannelThatWillNotStayWhereSentIsGivenUpAndEveryChannelStops) 
     });
 }
 
+// The jog's dead-man holds the arm mid-move: every channel stops where it is, at once, though
+// two read-backs of a channel still turning at 400 µs/s never agree.
+TEST(Ssc32uLink, HoldStopsAChannelStillTurningWhereItIs) {
+    LinkRig rig("empty-area", ssc32u_at(9600), false, UrlForm{"ssc32u:", ""});
+    rig.run([&]() -> boost::asio::awaitable<void> {
+        co_await rig.ready();
+        const std::vector<arm::ServoTarget> start{{0, 1500, 0}};
+        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
+        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        const std::vector<arm::ServoTarget> turn{{0, 2300, 0}};
+        CO_ASSERT_TRUE((co_await rig.device.move(turn, 2000ms)).ok());
+        boost::asio::steady_timer pause(rig.io);
+        pause.expires_after(60ms);  // 600 ms of board time: about 240 µs on its way
+        co_await pause.async_wait(boost::asio::use_awaitable);
+        const auto held = co_await rig.device.hold();
+        CO_ASSERT_TRUE(held.ok(), held.error().message);
+        EXPECT_EQ(rig.device.state().firmware, FirmwareState::idle);
+        const auto stopped = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
+        pause.expires_after(150ms);
+        co_await pause.async_wait(boost::asio::use_awaitable);
+        EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), stopped, 10.0);
+        EXPECT_LT(stopped, 2100.0);
+        EXPECT_GT(stopped, 1550.0);
+        // Held, not stopped: the next move goes.
+        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
+    });
+}
+
 }  // namespace
 }  // namespace armd::device
