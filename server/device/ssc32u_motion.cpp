@@ -24,17 +24,29 @@ constexpr int kMaxCorrections = 6;
 constexpr int kSuspectReads = 2;
 
 // Room around a read-back: QP's 10 µs steps, and the board's pulse generator, which follows a
-// group in 20 ms servo frames, so its pulse lags the straight line by up to a frame.
+// group in 20 ms servo frames, so its pulse lags the straight line by up to a frame. The host's
+// own clock is only as good as its scheduling: a few ms of wall time, which a simulated board's
+// faster clock does not shrink.
 constexpr int kQuantumUs = 10;
 constexpr std::chrono::milliseconds kFrameLag{25};
+constexpr std::chrono::milliseconds kHostJitter{10};
 
 // How recent a read-back of every pulse, none reading as a reset, stands for the check before a
 // group: the poll period.
 constexpr std::chrono::milliseconds kFreshRead{40};
 
-// Where a channel put off course is taken back at, when its group has no time left: about 90°
-// a second, within every AL5D servo's rating (docs/device.md).
+// The fastest a channel put off course is taken back at: about 90° a second, within every AL5D
+// servo's rating (docs/device.md).
 constexpr int kCorrectionSpeedUsPerS = 1000;
+
+// A correction is never faster than its group was planned, nor than kCorrectionSpeedUsPerS: a
+// pulse that outran its servo would read at its target while the servo is still on its way, and
+// the channel would count as done with the arm elsewhere.
+int correction_speed_us_per_s(std::uint16_t from_us, std::uint16_t to_us, std::chrono::milliseconds duration) {
+    if (duration.count() <= 0 || from_us == to_us) return kCorrectionSpeedUsPerS;
+    const auto planned = static_cast<int>(std::abs(to_us - from_us) * 1000 / duration.count());
+    return std::clamp(planned, 1, kCorrectionSpeedUsPerS);
+}
 
 }  // namespace
 
@@ -147,7 +159,7 @@ std::uint16_t Ssc32uCore::expected_us(const ChannelPlan& plan, Clock::time_point
 // range over that span, widened by a frame's lag and QP's step.
 bool Ssc32uCore::agrees(const ChannelPlan& plan, std::uint8_t read, Clock::time_point asked,
                         Clock::time_point answered) const {
-    const auto lag = wall(kFrameLag);
+    const auto lag = wall(kFrameLag) + kHostJitter;
     const int a = expected_us(plan, asked - lag);
     const int b = expected_us(plan, answered + lag);
     const int value = read * kQuantumUs;  // the pulse is in value .. value + 9
@@ -203,7 +215,8 @@ asio::awaitable<void> Ssc32uCore::correct(std::vector<int> channels) {
         const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>((now - plan.sent) *
                                                                                    std::max(1.0, options_.board_time_factor));
         const auto from = read_us_[static_cast<std::size_t>(ch)];
-        const auto by_speed = std::chrono::milliseconds(std::abs(plan.to_us - from) * 1000 / kCorrectionSpeedUsPerS);
+        const auto speed = correction_speed_us_per_s(plan.from_us, plan.to_us, plan.duration);
+        const auto by_speed = std::chrono::milliseconds(std::abs(plan.to_us - from) * 1000 / speed);
         length = std::max({length, plan.duration - elapsed, plan.to_us == 0 || from == 0 ? length : by_speed});
         group.push_back({ch, plan.to_us, 0});
     }

@@ -130,5 +130,36 @@ TEST(Ssc32uLink, HoldStopsAChannelStillTurningWhereItIs) {
     });
 }
 
+// A channel found off its course goes back no faster than its group was planned: a pulse that
+// outran its servo would read at its target with the arm still on its way.
+TEST(Ssc32uLink, AChannelPutOffCourseGoesBackNoFasterThanItsGroupWasPlanned) {
+    LinkRig rig("empty-area", ssc32u_at(38400), false, UrlForm{"ssc32u:", ""});
+    rig.run([&]() -> boost::asio::awaitable<void> {
+        co_await rig.ready();
+        const std::vector<arm::ServoTarget> start{{0, 1500, 0}};
+        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
+        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        const std::vector<arm::ServoTarget> slow{{0, 1700, 0}};  // 50 µs/s over 4 s of board time
+        CO_ASSERT_TRUE((co_await rig.device.move(slow, 4000ms)).ok());
+        rig.sim.call([](sim::Simulator& s) { s.inject("#0P1000\r"); });
+        boost::asio::steady_timer pause(rig.io);
+        const auto deadline = testing::Clock::now() + 5s;
+        while (rig.device.state().counters.resends == 0 && testing::Clock::now() < deadline) {
+            pause.expires_after(5ms);
+            co_await pause.async_wait(boost::asio::use_awaitable);
+        }
+        CO_ASSERT_TRUE(rig.device.state().counters.resends > 0, "the read-back never saw channel 0 off its course");
+        pause.expires_after(20ms);  // the correction's line on the wire
+        co_await pause.async_wait(boost::asio::use_awaitable);
+        const auto first = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
+        pause.expires_after(100ms);  // 1 s of board time
+        co_await pause.async_wait(boost::asio::use_awaitable);
+        const auto second = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
+        EXPECT_GT(second, first) << "on its way back";
+        EXPECT_LT(second - first, 50.0 * 1.5) << "faster than the group's 50 µs/s";
+        EXPECT_EQ(rig.device.state().firmware, FirmwareState::idle);
+    });
+}
+
 }  // namespace
 }  // namespace armd::device
