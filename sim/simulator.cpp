@@ -131,7 +131,7 @@ void Simulator::to_host(std::string_view bytes) {
     line_.to_host += bytes.size();
     const std::string sent = faults_.apply(bytes);
     if (board_->times_its_uart()) {
-        for (auto& port : ports_) port->send(across_line(sent, board_->uart_baud(), port->client_baud()));
+        send_to_ports(sent);
         return;
     }
     to_ports_.set_baud(board_->uart_baud());
@@ -141,16 +141,13 @@ void Simulator::to_host(std::string_view bytes) {
 void Simulator::from_host(const Port& from, std::string_view bytes) {
     line_.from_host += bytes.size();
     const auto client = from.client_baud();
-    const std::string arrived = faults_.apply(client ? across_line(bytes, *client, board_->uart_baud()) : std::string(bytes));
-    if (board_->times_its_uart()) {
-        board_->receive(arrived, now_ms());
-        return;
-    }
-    to_board_.set_baud(board_->uart_baud());
-    to_board_.push(arrived, sim_us_);
+    onto_board_line(faults_.apply(client ? across_line(bytes, *client, board_->uart_baud()) : std::string(bytes)));
 }
 
-void Simulator::inject(std::string_view bytes) {
+void Simulator::inject(std::string_view bytes) { onto_board_line(bytes); }
+
+// Bytes on their way to the board: at once to one that times its own UART, else at the baud.
+void Simulator::onto_board_line(std::string_view bytes) {
     if (board_->times_its_uart()) {
         board_->receive(bytes, now_ms());
         return;
@@ -159,12 +156,14 @@ void Simulator::inject(std::string_view bytes) {
     to_board_.push(bytes, sim_us_);
 }
 
+void Simulator::send_to_ports(std::string_view bytes) {
+    for (auto& port : ports_) port->send(across_line(bytes, board_->uart_baud(), port->client_baud()));
+}
+
 // What has crossed the line by now, each way.
 void Simulator::deliver() {
     if (const auto in = to_board_.arrived(sim_us_); !in.empty()) board_->receive(in, now_ms());
-    if (const auto out = to_ports_.arrived(sim_us_); !out.empty()) {
-        for (auto& port : ports_) port->send(across_line(out, board_->uart_baud(), port->client_baud()));
-    }
+    if (const auto out = to_ports_.arrived(sim_us_); !out.empty()) send_to_ports(out);
 }
 
 void Simulator::reset_pulsed() { board_->reset(FW_RESET_EXTERNAL, now_ms()); }

@@ -84,6 +84,8 @@ private:
     void advance(std::uint64_t target_us);
     void to_host(std::string_view bytes);
     void from_host(const Port& from, std::string_view bytes);
+    void onto_board_line(std::string_view bytes);
+    void send_to_ports(std::string_view bytes);
     void deliver();
     void reset_pulsed();
 

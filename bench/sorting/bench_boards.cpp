@@ -4,8 +4,8 @@
 // sample of the reading to the arm back at the measure pose) and the job's time divided by its
 // objects; the IR samples the host received a second; each direction's share of the line, at 10
 // bits a byte. Arguments pick variants: `firmware`, `firmware-r20`, `9600`, `38400`, `115200`
-// (the SSC-32U's); none runs all five. `--smoke` runs two objects on the SSC-32U at 9600 only, to keep the program
-// working in the suite.
+// (the SSC-32U's); none runs all five. `--smoke` runs two objects on the SSC-32U at 9600 only,
+// to keep the program working in the suite.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

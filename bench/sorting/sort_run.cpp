@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 #include <unistd.h>
 
 #include "arm/config_loader.hpp"
@@ -69,13 +70,16 @@ SortRun run_sort(const SortBench& bench, const SortRunOptions& options) {
         [&]() -> boost::asio::awaitable<void> {
             device.start();
             must(co_await device.wait_ready(std::chrono::seconds(20)), "connect");
-            const auto start_ms = sim.call([](sim::Simulator& s) { return s.now_ms(); });
-            const auto line = sim.call([](sim::Simulator& s) { return s.line_counters(); });
+            // The simulator's clock and line counters, read together on its thread.
+            const auto clock_and_line = [&] {
+                return sim.call([](sim::Simulator& s) { return std::pair{s.now_ms(), s.line_counters()}; });
+            };
+            const auto [start_ms, line] = clock_and_line();
             const auto counters = device.state().counters;
             must(service.start_job({sorting::SortMode::by_bucket, options.objects, std::nullopt}), "start");
             ended = co_await service.wait_until_idle();
-            run.simulated_s = (sim.call([](sim::Simulator& s) { return s.now_ms(); }) - start_ms) / 1000.0;
-            const auto after = sim.call([](sim::Simulator& s) { return s.line_counters(); });
+            const auto [end_ms, after] = clock_and_line();
+            run.simulated_s = (end_ms - start_ms) / 1000.0;
             run.line = {after.to_host - line.to_host, after.from_host - line.from_host};
             run.counters = device.state().counters;
             run.ir_samples = run.counters.ir_samples - counters.ir_samples;

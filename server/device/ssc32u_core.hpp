@@ -9,6 +9,7 @@
 // - the emergency stop is `STOP` on every channel, checked by reading back.
 // One exchange owns the line at a time: a reply is only ever matched to its own query.
 #include <boost/asio/steady_timer.hpp>
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <list>
@@ -82,6 +83,8 @@ private:
     // codes: errors::timeout, errors::link_down. The caller holds the line.
     boost::asio::awaitable<Result<std::string>> exchange(std::string line, std::size_t bytes);
     Clock::time_point reply_deadline(std::size_t in) const;
+    // Simulated board seconds per host second (DeviceOptions::board_time_factor), 1 on a real board.
+    double time_factor() const { return std::max(1.0, options_.board_time_factor); }
     std::chrono::milliseconds wall(std::chrono::milliseconds board) const;
     // The wall time `bytes` take on the wire at the session's baud, 10 bits a byte.
     Clock::duration wire_time(std::size_t bytes) const;

@@ -88,13 +88,12 @@ asio::awaitable<Status> Ssc32uCore::drain_writes() {
 }
 
 std::chrono::milliseconds Ssc32uCore::wall(std::chrono::milliseconds board) const {
-    const double factor = std::max(1.0, options_.board_time_factor);
-    return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(static_cast<double>(board.count()) / factor)));
+    return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(static_cast<double>(board.count()) / time_factor())));
 }
 
 Clock::duration Ssc32uCore::wire_time(std::size_t bytes) const {
     const auto baud = session_ && session_->baud ? session_->baud : kSsc32uBauds.front();
-    const double seconds = static_cast<double>(bytes) * 10.0 / baud / std::max(1.0, options_.board_time_factor);
+    const double seconds = static_cast<double>(bytes) * 10.0 / baud / time_factor();
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 

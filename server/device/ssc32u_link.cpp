@@ -283,7 +283,7 @@ void Ssc32uCore::link_lost(const std::string& reason) {
 std::uint32_t Ssc32uCore::board_time_ms() const {
     if (!session_) return state_.board_time_ms;
     const auto since = std::chrono::duration<double, std::milli>(Clock::now() - session_->opened).count();
-    return static_cast<std::uint32_t>(since * std::max(1.0, options_.board_time_factor));
+    return static_cast<std::uint32_t>(since * time_factor());
 }
 
 }  // namespace armd::device

@@ -149,8 +149,7 @@ asio::awaitable<Status> Ssc32uCore::check_not_reset(const std::vector<arm::Servo
 
 std::uint16_t Ssc32uCore::expected_us(const ChannelPlan& plan, Clock::time_point at) const {
     if (plan.duration.count() <= 0 || plan.from_us == 0 || plan.to_us == 0) return plan.to_us;
-    const double board_ms = std::chrono::duration<double, std::milli>(at - plan.sent).count() *
-                            std::max(1.0, options_.board_time_factor);
+    const double board_ms = std::chrono::duration<double, std::milli>(at - plan.sent).count() * time_factor();
     const double f = std::clamp(board_ms / static_cast<double>(plan.duration.count()), 0.0, 1.0);
     return static_cast<std::uint16_t>(std::lround(plan.from_us + (plan.to_us - plan.from_us) * f));
 }
@@ -212,8 +211,7 @@ asio::awaitable<void> Ssc32uCore::correct(std::vector<int> channels) {
             co_return;
         }
         ++state_.counters.resends;
-        const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>((now - plan.sent) *
-                                                                                   std::max(1.0, options_.board_time_factor));
+        const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>((now - plan.sent) * time_factor());
         const auto from = read_us_[static_cast<std::size_t>(ch)];
         const auto speed = correction_speed_us_per_s(plan.from_us, plan.to_us, plan.duration);
         const auto by_speed = std::chrono::milliseconds(std::abs(plan.to_us - from) * 1000 / speed);

@@ -75,8 +75,8 @@ asio::awaitable<Check> sensor_check(device::Device& device) {
     // An SSC-32U's 8-bit counts are four of the firmware's: a quiet live sensor stays on one
     // count four times as long (as the measurement's stuck window, docs/device.md).
     const bool ssc32u = device.board_kind() == device::BoardKind::ssc32u;
-    const std::size_t wanted = ssc32u ? 4 * kSamples : kSamples;
-    const auto samples = co_await device.wait_ir_samples(wanted, ssc32u ? 4 * 5s : 5s);
+    const int coarser = ssc32u ? 4 : 1;
+    const auto samples = co_await device.wait_ir_samples(coarser * kSamples, coarser * 5s);
     if (!samples) {
         co_return fail("sensor", "no IR readings: " + samples.error().message,
                        ssc32u ? "check the sensor's three wires (Vo to the SSC-32U's input the URL names, A unless ir=)"
@@ -160,20 +160,18 @@ asio::awaitable<std::vector<Check>> check_board(device::Device& device, const Ex
     std::vector<Check> checks;
     const auto ready = co_await device.wait_ready(kBoardWait);
     const auto& banner = device.state().banner;
-    if (ready && banner && device.board_kind() == device::BoardKind::ssc32u) {
+    const bool ssc32u = device.board_kind() == device::BoardKind::ssc32u;
+    if (!ready || !banner) {
+        checks.push_back(ssc32u ? fail("board", "no SSC-32U answered within 10 s: " + device.state().reason,
+                                       "is it the board's port, powered, its baud one of 9600, 38400, 115200?")
+                                : fail("board", "no armd firmware answered within 10 s: " + device.state().reason,
+                                       "is it the board's port? flash the firmware: armd firmware flash"));
+        co_return checks;
+    }
+    if (ssc32u) {
         checks = ssc32u_board_checks(device.state());
         checks.push_back(co_await servos_check(device));
         checks.push_back(co_await sensor_check(device));
-        co_return checks;
-    }
-    if ((!ready || !banner) && device.board_kind() == device::BoardKind::ssc32u) {
-        checks.push_back(fail("board", "no SSC-32U answered within 10 s: " + device.state().reason,
-                              "is it the board's port, powered, its baud one of 9600, 38400, 115200?"));
-        co_return checks;
-    }
-    if (!ready || !banner) {
-        checks.push_back(fail("board", "no armd firmware answered within 10 s: " + device.state().reason,
-                              "is it the board's port? flash the firmware: armd firmware flash"));
         co_return checks;
     }
     checks.push_back(pass("board", "answering, protocol " + std::to_string(banner->protocol)));

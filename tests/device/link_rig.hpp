@@ -160,6 +160,14 @@ struct LinkRig {
         EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message) << " / " << device.state().reason;
     }
 
+    // Wall time on the test's io_context: the simulator's clock runs on meanwhile.
+    asio::awaitable<void> pause(std::chrono::milliseconds wall) {
+        asio::steady_timer timer(io, wall);
+        co_await timer.async_wait(asio::use_awaitable);
+    }
+    // The pulse the simulated board gives a servo now, as the world sees it.
+    double commanded_us(int channel) { return sim.truth()["servos"][static_cast<std::size_t>(channel)]["commanded_us"].get<double>(); }
+
     std::filesystem::path link_path;
     sim::SimHost sim;
     asio::io_context io;

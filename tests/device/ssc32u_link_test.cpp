@@ -13,6 +13,11 @@ using namespace std::chrono_literals;
 // user guide, declared on each side of the line.
 static_assert(kSsc32uBauds == sim::kSsc32uBauds);
 
+// The channels at these pulses, at once, and read back there.
+boost::asio::awaitable<bool> settle_at(LinkRig& rig, const std::vector<arm::ServoTarget>& group) {
+    co_return (co_await rig.device.move(group, 0ms)).ok() && (co_await rig.device.wait_move_finished(5s)).ok();
+}
+
 sim::SimOptions ssc32u_at(std::uint32_t baud) {
     auto options = LinkRig::fast();
     options.board = sim::BoardKind::ssc32u;
@@ -74,16 +79,13 @@ TEST(Ssc32uLink, AChannelThatWillNotStayWhereSentIsGivenUpAndEveryChannelStops) 
     rig.run([&]() -> boost::asio::awaitable<void> {
         co_await rig.ready();
         const std::vector<arm::ServoTarget> start{{0, 1500, 0}, {1, 1500, 0}};
-        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
-        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        CO_ASSERT_TRUE(co_await settle_at(rig, start));
         const std::vector<arm::ServoTarget> slow{{0, 1700, 0}, {1, 1900, 0}};  // 20 s of board time
         CO_ASSERT_TRUE((co_await rig.device.move(slow, 20000ms)).ok());
-        boost::asio::steady_timer pause(rig.io);
         const auto deadline = testing::Clock::now() + 5s;
         while (rig.device.state().firmware != FirmwareState::alarm && testing::Clock::now() < deadline) {
             rig.sim.call([](sim::Simulator& s) { s.inject("#0P1000\r"); });
-            pause.expires_after(5ms);
-            co_await pause.async_wait(boost::asio::use_awaitable);
+            co_await rig.pause(5ms);
         }
         const auto& state = rig.device.state();
         CO_ASSERT_TRUE(state.firmware == FirmwareState::alarm, std::string(to_string(state.firmware)));
@@ -91,10 +93,9 @@ TEST(Ssc32uLink, AChannelThatWillNotStayWhereSentIsGivenUpAndEveryChannelStops) 
         EXPECT_NE(state.last_alarm->text.find("channel 0"), std::string::npos) << state.last_alarm->text;
         EXPECT_GE(state.counters.resends, 6u);
         // Channel 1 was a few per cent into its 20 s group: it stays where it was stopped.
-        const auto before = rig.sim.truth()["servos"][1]["commanded_us"].get<double>();
-        pause.expires_after(200ms);  // 2 s of board time
-        co_await pause.async_wait(boost::asio::use_awaitable);
-        const auto after = rig.sim.truth()["servos"][1]["commanded_us"].get<double>();
+        const auto before = rig.commanded_us(1);
+        co_await rig.pause(200ms);  // 2 s of board time
+        const auto after = rig.commanded_us(1);
         EXPECT_NEAR(after, before, 10.0);
         EXPECT_LT(after, 1800.0);
         const auto refused = co_await rig.device.move(start, 0ms);
@@ -109,20 +110,16 @@ TEST(Ssc32uLink, HoldStopsAChannelStillTurningWhereItIs) {
     rig.run([&]() -> boost::asio::awaitable<void> {
         co_await rig.ready();
         const std::vector<arm::ServoTarget> start{{0, 1500, 0}};
-        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
-        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        CO_ASSERT_TRUE(co_await settle_at(rig, start));
         const std::vector<arm::ServoTarget> turn{{0, 2300, 0}};
         CO_ASSERT_TRUE((co_await rig.device.move(turn, 2000ms)).ok());
-        boost::asio::steady_timer pause(rig.io);
-        pause.expires_after(60ms);  // 600 ms of board time: about 240 µs on its way
-        co_await pause.async_wait(boost::asio::use_awaitable);
+        co_await rig.pause(60ms);  // 600 ms of board time: about 240 µs on its way
         const auto held = co_await rig.device.hold();
         CO_ASSERT_TRUE(held.ok(), held.error().message);
         EXPECT_EQ(rig.device.state().firmware, FirmwareState::idle);
-        const auto stopped = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
-        pause.expires_after(150ms);
-        co_await pause.async_wait(boost::asio::use_awaitable);
-        EXPECT_NEAR(rig.sim.truth()["servos"][0]["commanded_us"].get<double>(), stopped, 10.0);
+        const auto stopped = rig.commanded_us(0);
+        co_await rig.pause(150ms);
+        EXPECT_NEAR(rig.commanded_us(0), stopped, 10.0);
         EXPECT_LT(stopped, 2100.0);
         EXPECT_GT(stopped, 1550.0);
         // Held, not stopped: the next move goes.
@@ -137,24 +134,19 @@ TEST(Ssc32uLink, AChannelPutOffCourseGoesBackNoFasterThanItsGroupWasPlanned) {
     rig.run([&]() -> boost::asio::awaitable<void> {
         co_await rig.ready();
         const std::vector<arm::ServoTarget> start{{0, 1500, 0}};
-        CO_ASSERT_TRUE((co_await rig.device.move(start, 0ms)).ok());
-        CO_ASSERT_TRUE((co_await rig.device.wait_move_finished(5s)).ok());
+        CO_ASSERT_TRUE(co_await settle_at(rig, start));
         const std::vector<arm::ServoTarget> slow{{0, 1700, 0}};  // 50 µs/s over 4 s of board time
         CO_ASSERT_TRUE((co_await rig.device.move(slow, 4000ms)).ok());
         rig.sim.call([](sim::Simulator& s) { s.inject("#0P1000\r"); });
-        boost::asio::steady_timer pause(rig.io);
         const auto deadline = testing::Clock::now() + 5s;
         while (rig.device.state().counters.resends == 0 && testing::Clock::now() < deadline) {
-            pause.expires_after(5ms);
-            co_await pause.async_wait(boost::asio::use_awaitable);
+            co_await rig.pause(5ms);
         }
         CO_ASSERT_TRUE(rig.device.state().counters.resends > 0, "the read-back never saw channel 0 off its course");
-        pause.expires_after(20ms);  // the correction's line on the wire
-        co_await pause.async_wait(boost::asio::use_awaitable);
-        const auto first = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
-        pause.expires_after(100ms);  // 1 s of board time
-        co_await pause.async_wait(boost::asio::use_awaitable);
-        const auto second = rig.sim.truth()["servos"][0]["commanded_us"].get<double>();
+        co_await rig.pause(20ms);  // the correction's line on the wire
+        const auto first = rig.commanded_us(0);
+        co_await rig.pause(100ms);  // 1 s of board time
+        const auto second = rig.commanded_us(0);
         EXPECT_GT(second, first) << "on its way back";
         EXPECT_LT(second - first, 50.0 * 1.5) << "faster than the group's 50 µs/s";
         EXPECT_EQ(rig.device.state().firmware, FirmwareState::idle);
