@@ -15,11 +15,11 @@ import { showError, showTokenPrompt } from './notices.js';
 const BOARD_NAMES = { botboarduino: 'armd firmware', ssc32u: 'SSC-32U' };
 
 // Which kind of board the URL names, unless its scheme already says (ssc32u:...), and the rate it
-// answered at.
+// answered at, unless the link's message beside it already says (an SSC-32U's names its rate).
 function boardText(link) {
   if (!link.board) return '';
   const parts = link.url?.startsWith(`${link.board}:`) ? [] : [BOARD_NAMES[link.board] ?? link.board];
-  if (link.baud) parts.push(`${link.baud} baud`);
+  if (link.baud && !link.message?.includes(`${link.baud} baud`)) parts.push(`${link.baud} baud`);
   return parts.length ? ` (${parts.join(', ')})` : '';
 }
 
