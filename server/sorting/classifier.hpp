@@ -21,7 +21,8 @@ store::HeightClass classify(double distance_m, const Thresholds& thresholds);
 // The distance from the measure pose, given an ambiguous reading there and one taken raise_m
 // higher: the one distance d whose voltage matches the lower reading and whose d + raise_m matches
 // the higher one, each within consistency_v, on whichever branches they lie. Nothing when no
-// distance fits both, or when distances on different branches do (the rise cannot tell them apart).
+// distance fits both, or when distances apart on different branches do, with distances that
+// clearly miss between them (the rise cannot tell them apart).
 std::optional<double> resolve_ambiguous(const Reading& low, const Reading& high, double raise_m,
                                         const sensor::SensorModel& sensor, double consistency_v);
 

@@ -106,6 +106,26 @@ TEST(Classifier, BothReadingsAmbiguousStillResolveWhenOnlyOneDistanceFitsBoth) {
     EXPECT_NEAR(*d, 0.056, 0.0015);
 }
 
+TEST(Classifier, AReadingJustUnderThePeakIsOneAnswerThoughTheFarBranchFitsASliverOfIt) {
+    // An SSC-32U's 8-bit counts: a 56 mm surface read just over 0.1 V under the peak, so the
+    // near branch fits up to 59.75 mm, the peak misses by a hair, and 60.5 mm fits again.
+    const sensor::Adc coarse{5.0, 8};
+    auto reading = [&](std::vector<int> raws) {
+        std::vector<device::IrSample> out = samples(raws);
+        for (auto& s : out) {
+            s.volts = coarse.to_volts(s.raw);
+            s.step_volts = coarse.to_volts(1) - coarse.to_volts(0);
+        }
+        return summarize(out, kSensor, kSettings);
+    };
+    const Reading low = reading({153, 153, 154, 153, 152, 153, 153, 154, 153});
+    const Reading high = reading({134, 135, 134, 134, 135, 134, 134, 135, 134});
+    ASSERT_TRUE(low.ambiguous());
+    const auto d = resolve_ambiguous(low, high, 0.030, kSensor, kSettings.consistency_v);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_NEAR(*d, 0.056, 0.0015);
+}
+
 TEST(Classifier, ARiseTooSmallToTellTheBranchesApartIsNotResolved) {
     EXPECT_FALSE(resolve_ambiguous(reading_at(0.045), reading_at(0.046), 0.001, kSensor, kSettings.consistency_v));
 }
