@@ -189,9 +189,10 @@ asio::awaitable<Status> Ssc32uCore::poll_ir() {
         co_return Ok{};
     }
     const auto raw = static_cast<std::uint8_t>(reply.value()[0]);
-    // volts = value × 5 / 256 (its user guide): 19.5 mV a count, four of the firmware's 10-bit ones.
+    // volts = value × 5 / 256 (its user guide), 255 from 4.98 V up: a value stands for a count's
+    // lower edge, so its centre is half a count higher, as the firmware's 10-bit values are read.
     constexpr double kStep = 5.0 / 256.0;
-    const double volts = raw * kStep;
+    const double volts = (raw + 0.5) * kStep;
     state_.ir.push({Clock::now(), board_time_ms(), raw, volts, kStep, sensor_.curve.distance_at(volts)});
     ++state_.counters.ir_samples;
     changed(EventKind::ir_sample);
