@@ -24,6 +24,9 @@ inline constexpr std::uint32_t kFirmwareBaud = 115200;
 inline constexpr std::array<std::uint32_t, 3> kSsc32uBauds{9600, 38400, 115200};
 // The analog input the Sharp sensor is wired to unless the URL names another: the first.
 inline constexpr char kSsc32uDefaultIrInput = 'A';
+// How many of armd's firmware's 10-bit IR counts one of the board's counts spans: an SSC-32U's
+// input has 8 bits, so a quiet live sensor's ripple leaves it on one count that many times as long.
+constexpr int ir_count_span(BoardKind kind) { return kind == BoardKind::ssc32u ? 4 : 1; }
 
 struct BoardUrl {
     BoardKind kind = BoardKind::botboarduino;

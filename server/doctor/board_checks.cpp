@@ -72,10 +72,10 @@ asio::awaitable<Check> servos_check(device::Device& device) {
 }
 
 asio::awaitable<Check> sensor_check(device::Device& device) {
-    // An SSC-32U's 8-bit counts are four of the firmware's: a quiet live sensor stays on one
-    // count four times as long (as the measurement's stuck window, docs/device.md).
+    // Coarser counts hold a quiet live sensor on one count longer: as many more samples as the
+    // measurement's stuck window takes (docs/device.md).
     const bool ssc32u = device.board_kind() == device::BoardKind::ssc32u;
-    const int coarser = ssc32u ? 4 : 1;
+    const int coarser = device::ir_count_span(device.board_kind());
     const auto samples = co_await device.wait_ir_samples(coarser * kSamples, coarser * 5s);
     if (!samples) {
         co_return fail("sensor", "no IR readings: " + samples.error().message,

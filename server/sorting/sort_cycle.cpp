@@ -26,8 +26,7 @@ Eigen::Vector3d sensor_hit(const arm::ArmConfig& arm, const arm::JointVector& q)
 // moving. An SSC-32U's 8-bit counts are four times as coarse, so the ripple leaves a live sensor
 // on one count far more often, and the window is four times as long (docs/device.md).
 int stuck_window(const SortContext& context) {
-    const int coarser = context.device.board_kind() == device::BoardKind::ssc32u ? 4 : 1;
-    return context.config.settings.measurement.stuck_window * coarser;
+    return context.config.settings.measurement.stuck_window * device::ir_count_span(context.device.board_kind());
 }
 
 }  // namespace
